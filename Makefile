@@ -1,0 +1,69 @@
+# granflow - build, test and benchmark.  `make test` is the test command.
+#
+#   make            build the examples (the main job: `make run`)
+#   make test       every test; GSL comparisons run when libgsl-dev is present
+#                   (GF_REQUIRE_GSL=1 turns a skipped GSL comparison into a failure)
+#   make bench      speed tables (not a test)
+#   make strict     the header under the strict warning flags, C and C++, gcc and clang
+#   make regen      regenerate the coefficient tables (needs python3-mpmath)
+#   make check-generated  verify granflow.h's tables equal the generator's output
+
+CC      ?= cc
+CXX     ?= c++
+OPT     ?= -O2
+STRICT  = -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Werror
+CFLAGS  ?= $(OPT) -std=c99 $(STRICT)
+PYTHON  ?= /usr/bin/python3
+B       = build
+
+HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){return 0;}\n' | \
+              $(CC) -x c - -o /dev/null -lgsl -lgslcblas -lm >/dev/null 2>&1 && echo 1)
+GSL_LIBS = -lgsl -lgslcblas
+
+TEST_PROGS = $(B)/test_ref $(B)/test_roots
+ifeq ($(HAVE_GSL),1)
+TEST_PROGS += $(B)/test_gsl
+endif
+
+.PHONY: all test bench strict regen check-generated clean run
+
+all: $(B)/.dir
+
+$(B)/.dir:
+	@mkdir -p $(B) && touch $@
+
+$(B)/test_ref: tests/test_ref.c tests/ref_bessel.h tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
+
+$(B)/test_roots: tests/test_roots.c tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
+
+$(B)/test_gsl: tests/test_gsl.c tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ $(GSL_LIBS) -lm
+
+test: $(TEST_PROGS) strict
+	@GF_HAVE_GSL=$(HAVE_GSL) sh tests/run.sh $(TEST_PROGS)
+
+# The strict flags on the header alone, as C (gcc, clang) and as C++.
+strict: | $(B)/.dir
+	@printf '#define GRANFLOW_IMPLEMENTATION\n#include "granflow.h"\nint main(void){return gf_bessel_j0(0.0) == 1.0 ? 0 : 1;}\n' > $(B)/strict.c
+	gcc   -std=c99 $(STRICT) -I. -c $(B)/strict.c -o $(B)/strict_gcc.o
+	@if command -v clang >/dev/null; then echo clang -std=c99 ...; clang -std=c99 $(STRICT) -I. -c $(B)/strict.c -o $(B)/strict_clang.o; fi
+	g++ -x c++ -std=c++11 $(STRICT) -I. -c $(B)/strict.c -o $(B)/strict_cxx.o
+	@printf '#define GRANFLOW_STATIC\n#define GRANFLOW_IMPLEMENTATION\n#include "granflow.h"\nint main(void){return 0;}\n' > $(B)/strict_static.c
+	gcc   -std=c99 $(STRICT) -I. -c $(B)/strict_static.c -o $(B)/strict_static.o
+
+$(B)/bench_bessel: bench/bench_bessel.c granflow.h | $(B)/.dir
+	$(CC) -O2 -std=c99 -Wall -Wextra -I. $< -o $@ $(GSL_LIBS) -lm
+
+bench: $(B)/bench_bessel
+	$(B)/bench_bessel
+
+regen:
+	$(PYTHON) tools/gen_coeffs.py granflow.h
+
+check-generated:
+	$(PYTHON) tools/gen_coeffs.py --check granflow.h
+
+clean:
+	rm -rf $(B)

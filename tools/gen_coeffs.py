@@ -1,0 +1,442 @@
+#!/usr/bin/python3
+"""Generate every approximation coefficient of granflow.h.
+
+Usage:  /usr/bin/python3 tools/gen_coeffs.py [--check] [granflow.h]
+
+Rewrites the block between the markers
+    /* BEGIN GENERATED COEFFICIENTS (tools/gen_coeffs.py) */
+    /* END GENERATED COEFFICIENTS */
+in granflow.h.  With --check it only compares and exits 1 on a difference,
+so anyone can confirm that the committed tables come from this script.
+
+Needs Debian's python3-mpmath; the header itself never needs Python.
+
+Method (the same for every table, see fit_piece):
+  * each function is sampled at n+1 Chebyshev points of its interval at
+    50 significant digits and interpolated (Chebyshev interpolation is
+    within a factor 2 + (2/pi) log n of the minimax polynomial);
+  * the interpolant is converted to powers of v = x - c (c = mid-point),
+    the coefficients are rounded to the target precision;
+  * the rounded polynomial is checked against the function on a grid of
+    EVAL_POINTS points per piece, exactly (mpmath), and the degree is
+    raised until the error is below the target.  The report printed on
+    stderr gives, per table, the degree and the verified error.
+A table uses one degree for all its pieces (the largest any piece needs)
+so that evaluation is straight-line Horner code.
+
+Functions approximated (x > 0):
+  J/Y, 1 <= x < 2, direct (4 pieces): J0, J1, Y0, Y1 (no zeros there)
+  J/Y, 2 <= x < 32, modulus-phase form (pieces: 4 octaves x 4):
+      F_n(x)   = (pi x / 2) (J_n(x)^2 + Y_n(x)^2) - 1
+      phi_n(x) = theta_n(x) - x + (2n+1) pi/4,  J_n + i Y_n = M e^{i theta_n}
+  J/Y, x >= 32, s = 1/x^2 on [0, 1/1024]:
+      F_n = s * A_n(s),  phi_n = (1/x) * B_n(s)
+  J/Y, 0 <= x < 1, t = x^2:
+      J0 = P(t), J1 = x P(t),
+      Y0 = (2/pi) ln(x) J0 + S0(t),  Y1 = (2/pi)(ln(x) J1 - 1/x) + x S1(t)
+  I, 0 <= x < 2, t = x^2:  I0 = P(t), I1 = x P(t)
+  I, 2 <= x < 64 (pieces: 5 octaves x 4), R_n(x) = sqrt(x) e^{-x} I_n(x)
+  I, x >= 64, t = 1/x on [0, 1/64]: R_n = Q_n(t)
+  sin/cos kernels on |z| <= pi/4 + 1/32 (w = z^2):
+      sin z = z + z^3 KS(w),  cos z = 1 - w/2 + w^2 KC(w)
+  Gauss-Legendre nodes and weights, orders 4, 8, 16, 32.
+  pi/4 and pi split for Cody-Waite / double-double arithmetic.
+"""
+import sys
+import mpmath as mp
+
+mp.mp.dps = 50
+EVAL_POINTS = 96
+BEGIN = "/* BEGIN GENERATED COEFFICIENTS (tools/gen_coeffs.py) */"
+END = "/* END GENERATED COEFFICIENTS */"
+
+HALF = mp.mpf(1) / 2
+report = []
+
+
+def rnd(v):
+    """Round an mpf to the nearest double (Python float is IEEE binary64)."""
+    return float(v)
+
+
+def cheb_interp(f, a, b, n):
+    a = mp.mpf(a)
+    b = mp.mpf(b)
+    c = (a + b) / 2
+    h = (b - a) / 2
+    N = n + 1
+    th = [mp.pi * (j + HALF) / N for j in range(N)]
+    fs = [f(c + h * mp.cos(t)) for t in th]
+    cs = []
+    for k in range(N):
+        cs.append(mp.fsum(fs[j] * mp.cos(k * th[j]) for j in range(N)) * 2 / N)
+    cs[0] /= 2
+    # Chebyshev -> monomials in u = (x - c) / h
+    T = [[mp.mpf(1)], [mp.mpf(0), mp.mpf(1)]]
+    for k in range(2, N):
+        t = [mp.mpf(0)] * (k + 1)
+        for i, v in enumerate(T[k - 1]):
+            t[i + 1] += 2 * v
+        for i, v in enumerate(T[k - 2]):
+            t[i] -= v
+        T.append(t)
+    mono = [mp.mpf(0)] * N
+    for k in range(N):
+        for i, v in enumerate(T[k]):
+            mono[i] += cs[k] * v
+    # -> monomials in v = x - c
+    return [mono[k] / h ** k for k in range(N)], c
+
+
+def horner(coef, v):
+    p = mp.mpf(0)
+    for co in reversed(coef):
+        p = p * v + mp.mpf(co)
+    return p
+
+
+def fit_piece(f, a, b, tol, relative, nmin=2, nmax=30, split_c0=False, center=None):
+    """Smallest degree whose double-rounded polynomial meets tol on [a, b].
+
+    Returns (coefficients in v = x - center, verified error).  With split_c0
+    the constant term is kept as hi + lo (two doubles)."""
+    best = None
+    for n in range(nmin, nmax + 1):
+        coef, c = cheb_interp(f, a, b, n)
+        if center is not None:
+            # re-expand about the requested centre (exact in mpmath)
+            coef = reexpand(coef, c, mp.mpf(center))
+            c = mp.mpf(center)
+        dc = [rnd(v) for v in coef]
+        if split_c0:
+            lo = rnd(coef[0] - mp.mpf(dc[0]))
+            dc = [dc[0], lo] + dc[1:]
+        err = piece_error(f, dc, c, a, b, relative, split_c0)
+        if best is None or err < best[1]:
+            best = (dc, err, n)
+        if err <= max(tol, rounding_floor(dc, relative, split_c0)):
+            return dc, err, n
+    return best
+
+
+def rounding_floor(dc, relative, split_c0):
+    """Error that rounding the constant term to a double alone can cause.
+
+    An absolute target below 0.6 ulp of c0 cannot be met by any polynomial
+    with double coefficients; the target is raised to that floor."""
+    if relative or split_c0 or dc[0] == 0.0:
+        return 0.0
+    m, e = mp.frexp(mp.mpf(dc[0]))
+    return 0.6 * float(mp.ldexp(1, int(e) - 53))
+
+
+def reexpand(coef, c_old, c_new):
+    # p(x - c_old) as polynomial in (x - c_new): x - c_old = y + d, d = c_new - c_old
+    d = c_new - c_old
+    n = len(coef)
+    out = [mp.mpf(0)] * n
+    for k in range(n):
+        # coef[k] * (y + d)^k
+        for j in range(k + 1):
+            out[j] += coef[k] * mp.binomial(k, j) * d ** (k - j)
+    return out
+
+
+def piece_error(f, dc, c, a, b, relative, split_c0):
+    a = mp.mpf(a)
+    b = mp.mpf(b)
+    err = mp.mpf(0)
+    for j in range(EVAL_POINTS + 1):
+        # denser near the ends, where interpolation errors peak
+        x = a + (b - a) * (1 - mp.cos(mp.pi * j / EVAL_POINTS)) / 2
+        if x == 0:
+            x = b * mp.mpf(10) ** -12   # functions of 1/x are not defined at 0
+        x = mp.mpf(rnd(x))
+        v = mp.mpf(rnd(x - c))  # what the C code computes (exact here)
+        if split_c0:
+            p = mp.mpf(dc[0]) + mp.mpf(dc[1]) + v * horner(dc[2:], v)
+        else:
+            p = horner(dc, v)
+        fx = f(x)
+        e = abs(p - fx)
+        if relative:
+            e /= abs(fx)
+        err = max(err, e)
+    return err
+
+
+def pad(rows, width):
+    return [r + [0.0] * (width - len(r)) for r in rows]
+
+
+def c_double(v):
+    # shortest repr that round-trips; C99 strtod reads it exactly.
+    s = repr(float(v))
+    if 'e' not in s and '.' not in s and 'inf' not in s:
+        s += '.0'
+    return s
+
+
+def emit_table(name, rows, comment):
+    out = ["/* %s */" % comment]
+    out.append("static const double %s[%d][%d] = {" % (name, len(rows), len(rows[0])))
+    for r in rows:
+        out.append("  {" + ", ".join(c_double(v) for v in r) + "},")
+    out.append("};")
+    return out
+
+
+def emit_vec(name, vals, comment):
+    out = ["/* %s */" % comment]
+    out.append("static const double %s[%d] = {" % (name, len(vals)))
+    for i in range(0, len(vals), 3):
+        out.append("  " + ", ".join(c_double(v) for v in vals[i:i + 3]) + ",")
+    out.append("};")
+    return out
+
+
+# ---------------------------------------------------------------- functions
+
+def modphase(n):
+    sig = 2 * n + 1
+
+    def F(x):
+        x = mp.mpf(x)
+        j = mp.besselj(n, x)
+        y = mp.bessely(n, x)
+        return (j * j + y * y) * mp.pi * x / 2 - 1
+
+    def phi(x):
+        x = mp.mpf(x)
+        z = mp.mpc(mp.besselj(n, x), mp.bessely(n, x)) * mp.expj(-(x - sig * mp.pi / 4))
+        return mp.arg(z)
+    return F, phi
+
+
+def octave_pieces(e0, e1, sub):
+    ps = []
+    for e in range(e0, e1):
+        for s in range(sub):
+            a = mp.mpf(2) ** e * (1 + mp.mpf(s) / sub)
+            b = mp.mpf(2) ** e * (1 + mp.mpf(s + 1) / sub)
+            ps.append((a, b))
+    return ps
+
+
+def table_over(pieces, f, tol, relative, split_c0=False, tname=""):
+    """Fit every piece; common degree; returns rows (coefs) and centres."""
+    fits = []
+    for (a, b) in pieces:
+        fits.append(fit_piece(f, a, b, tol, relative, split_c0=split_c0))
+    deg = max(n for (_, _, n) in fits)
+    rows = []
+    worst = mp.mpf(0)
+    for (a, b) in pieces:
+        dc, err, n = fit_piece(f, a, b, tol, relative, nmin=deg, nmax=deg, split_c0=split_c0)
+        rows.append(dc)
+        worst = max(worst, err)
+    report.append("%-22s degree %2d  pieces %2d  max %s error %.3g (target %.3g)"
+                  % (tname, deg, len(pieces), "rel" if relative else "abs", float(worst), tol))
+    return rows, deg
+
+
+def sec_constants():
+    L = []
+    pio4 = mp.pi / 4
+    p1 = mp.floor(pio4 * 2 ** 30) / 2 ** 30
+    p2 = mp.floor((pio4 - p1) * 2 ** 60) / 2 ** 60
+    p3 = rnd(pio4 - p1 - p2)
+    pi_hi = rnd(mp.pi)
+    pi_lo = rnd(mp.pi - pi_hi)
+    L.append("/* pi/4 = GF__PIO4_1 + GF__PIO4_2 + GF__PIO4_3; the first two have at most")
+    L.append("   30 significant bits, so k * part is exact for integers |k| < 2^23. */")
+    L.append("#define GF__PIO4_1 %s" % c_double(rnd(p1)))
+    L.append("#define GF__PIO4_2 %s" % c_double(rnd(p2)))
+    L.append("#define GF__PIO4_3 %s" % c_double(p3))
+    L.append("#define GF__PI_HI %s" % c_double(pi_hi))
+    L.append("#define GF__PI_LO %s" % c_double(pi_lo))
+    L.append("#define GF__TWO_OVER_PI %s" % c_double(rnd(2 / mp.pi)))
+    L.append("#define GF__TWO_OVER_PI_LO %s" % c_double(rnd(2 / mp.pi - mp.mpf(rnd(2 / mp.pi)))))
+    # model constants: first zero of J0 (Eq. 46) and lambda0, the root of
+    # I0(l) = 2 l I1(l) (Eq. 34); tests re-derive both with the library
+    lam = mp.findroot(lambda l: mp.besseli(0, l) - 2 * l * mp.besseli(1, l), 1.07)
+    L.append("#define GF__J01 %s" % c_double(rnd(mp.besseljzero(0, 1))))
+    L.append("#define GF__LAMBDA0 %s" % c_double(rnd(lam)))
+    return L
+
+
+def sec_direct(nm):
+    # J/Y on [1, 2): direct pieces (no zero there), constant term as hi + lo
+    g = {"J0": lambda x: mp.besselj(0, x), "J1": lambda x: mp.besselj(1, x),
+         "Y0": lambda x: mp.bessely(0, x), "Y1": lambda x: mp.bessely(1, x)}[nm]
+    rows, deg = table_over(octave_pieces(0, 1, 4), g, 3e-17, True, split_c0=True,
+                           tname="%s [1,2)" % nm)
+    return emit_table("gf__%s_mid" % nm, pad(rows, deg + 2),
+                      "%s(x) on [1,2): {c0_hi, c0_lo, c1, ...}" % nm)
+
+
+def sec_phase(n, which):
+    # J/Y modulus-phase pieces, [2, 32)
+    F, phi = modphase(n)
+    jy = octave_pieces(1, 5, 4)
+    if which == "F":
+        rows, deg = table_over(jy, F, 6e-18, False, tname="F%d [2,32)" % n)
+        return emit_table("gf__F%d_tab" % n, pad(rows, deg + 1),
+                          "F%d(x) = (pi x/2)(J%d^2 + Y%d^2) - 1 on [2,32)" % (n, n, n))
+    # phase: the floor is 0.6 ulp of |phi| (|phi| <= 0.17 here); 8e-18 absolute
+    rows, deg = table_over(jy, phi, 8e-18, False, tname="phi%d [2,32)" % n)
+    return emit_table("gf__P%d_tab" % n, pad(rows, deg + 1),
+                      "phi%d(x) = theta%d(x) - x + %d pi/4 on [2,32)" % (n, n, 2 * n + 1))
+
+
+def sec_asymptotic():
+    # J/Y asymptotic, x >= 32, s = 1/x^2
+    L = []
+    smax = mp.mpf(1) / 1024
+    for n in (0, 1):
+        F, phi = modphase(n)
+        A = lambda s, F=F: F(1 / mp.sqrt(s)) / s
+        B = lambda s, phi=phi: phi(1 / mp.sqrt(s)) * (1 / mp.sqrt(s))
+        # |F| = s |A| <= 1e-3 |A|: absolute 6e-18 on F needs 6e-15 on A; be 10x stricter
+        dcA, eA, nA = fit_piece(A, mp.mpf(0), smax, 6e-16, False, center=0)
+        dcB, eB, nB = fit_piece(B, mp.mpf(0), smax, 8e-17, False, center=0)
+        report.append("A%d (x>=32)             degree %2d  abs error %.3g" % (n, nA, float(eA)))
+        report.append("B%d (x>=32)             degree %2d  abs error %.3g" % (n, nB, float(eB)))
+        L += emit_vec("gf__A%d_asy" % n, dcA, "F%d = s A%d(s), s = 1/x^2, x >= 32" % (n, n))
+        L += emit_vec("gf__B%d_asy" % n, dcB, "phi%d = B%d(s)/x, s = 1/x^2, x >= 32" % (n, n))
+    return L
+
+
+def sq(g):
+    return lambda t: g(mp.sqrt(t))
+
+
+def sec_small():
+    # J/Y small x, t = x^2 on [0, 1]
+    L = []
+    j0 = lambda x: mp.besselj(0, x)
+    j1x = lambda x: mp.besselj(1, x) / x
+    s0 = lambda x: mp.bessely(0, x) - 2 / mp.pi * mp.log(x) * mp.besselj(0, x)
+    s1 = lambda x: (mp.bessely(1, x) - 2 / mp.pi * (mp.log(x) * mp.besselj(1, x) - 1 / x)) / x
+    for (nm, g, tol, rel, what) in [("gf__J0_small", j0, 5e-18, True, "J0 = P(x^2), x < 1"),
+                                    ("gf__J1_small", j1x, 5e-18, True, "J1 = x P(x^2), x < 1"),
+                                    ("gf__S0_small", s0, 4e-18, False,
+                                     "Y0 = (2/pi) ln(x) J0 + P(x^2), x < 1"),
+                                    ("gf__S1_small", s1, 4e-18, False,
+                                     "Y1 = (2/pi)(ln(x) J1 - 1/x) + x P(x^2), x < 1")]:
+        dc, e, n = fit_piece(sq(g), mp.mpf(0), mp.mpf(1), tol, rel, center=0)
+        report.append("%-22s degree %2d  %s error %.3g" % (nm, n, "rel" if rel else "abs", float(e)))
+        L += emit_vec(nm, dc, what)
+    # I small x, t = x^2 on [0, 4]
+    i0 = lambda x: mp.besseli(0, x)
+    i1x = lambda x: mp.besseli(1, x) / x
+    for (nm, g, what) in [("gf__I0_small", i0, "I0 = P(x^2), x < 2"),
+                          ("gf__I1_small", i1x, "I1 = x P(x^2), x < 2")]:
+        dc, e, n = fit_piece(sq(g), mp.mpf(0), mp.mpf(4), 4e-18, True, center=0)
+        report.append("%-22s degree %2d  rel error %.3g" % (nm, n, float(e)))
+        L += emit_vec(nm, dc, what)
+    return L
+
+
+def sec_ipieces(n):
+    # I pieces [2, 64): R_n = sqrt(x) e^{-x} I_n(x); constant kept as hi + lo
+    L = []
+    R = lambda x: mp.sqrt(x) * mp.exp(-x) * mp.besseli(n, x)
+    rows, deg = table_over(octave_pieces(1, 6, 4), R, 2e-17, True, split_c0=True,
+                           tname="R%d [2,64)" % n)
+    L += emit_table("gf__R%d_tab" % n, pad(rows, deg + 2),
+                    "R%d(x) = sqrt(x) e^-x I%d(x) on [2,64): {c0_hi, c0_lo, c1, ...}" % (n, n))
+    Q = lambda t: R(1 / t)
+    dc, e, nq = fit_piece(Q, mp.mpf(0), mp.mpf(1) / 64, 2e-17, True, split_c0=True, center=0)
+    report.append("Q%d (x>=64)             degree %2d  rel error %.3g" % (n, nq, float(e)))
+    L += emit_vec("gf__Q%d_asy" % n, dc, "R%d = Q%d(1/x), x >= 64: {c0_hi, c0_lo, c1, ...}" % (n, n))
+    return L
+
+
+def sec_kernels():
+    # sin / cos kernels, w = z^2 on [0, (pi/4 + 1/32)^2]: the quadrant is
+    # chosen from an estimate of the phase that is within 0.01 of it
+    L = []
+    wmax = (mp.pi / 4 + mp.mpf(1) / 32) ** 2
+    ks = lambda w: (mp.sin(mp.sqrt(w)) / mp.sqrt(w) - 1) / w
+    kc = lambda w: (mp.cos(mp.sqrt(w)) - 1 + w / 2) / (w * w)
+    dc, e, n = fit_piece(ks, mp.mpf(0), wmax, 1e-17 * 6, True, center=0)
+    report.append("sin kernel             degree %2d  rel error %.3g (of (sin z - z)/z^3)" % (n, float(e)))
+    L += emit_vec("gf__sin_k", dc, "sin z = z + z^3 KS(z^2), |z| <= pi/4 + 1/32")
+    dc, e, n = fit_piece(kc, mp.mpf(0), wmax, 1e-17 * 20, True, center=0)
+    report.append("cos kernel             degree %2d  rel error %.3g (of (cos z - 1 + z^2/2)/z^4)" % (n, float(e)))
+    L += emit_vec("gf__cos_k", dc, "cos z = 1 - z^2/2 + z^4 KC(z^2), |z| <= pi/4 + 1/32")
+    # Gauss-Legendre, positive nodes (descending) and weights
+    for order in (4, 8, 16, 32):
+        xs, ws = gauss_legendre(order)
+        L += emit_vec("gf__gl%d_x" % order, xs, "Gauss-Legendre order %d: nodes x > 0" % order)
+        L += emit_vec("gf__gl%d_w" % order, ws, "Gauss-Legendre order %d: weights" % order)
+    return L
+
+
+# Every section is independent; they run in parallel and are emitted in order.
+SECTIONS = [(sec_constants, ()), (sec_direct, ("J0",)), (sec_direct, ("J1",)),
+            (sec_direct, ("Y0",)), (sec_direct, ("Y1",)),
+            (sec_phase, (0, "F")), (sec_phase, (0, "P")), (sec_phase, (1, "F")),
+            (sec_phase, (1, "P")), (sec_asymptotic, ()), (sec_small, ()),
+            (sec_ipieces, (0,)), (sec_ipieces, (1,)), (sec_kernels, ())]
+
+
+def run_section(i):
+    del report[:]
+    fn, args = SECTIONS[i]
+    lines = fn(*args)
+    return lines, list(report)
+
+
+def main():
+    import multiprocessing
+    check = "--check" in sys.argv
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    path = args[0] if args else "granflow.h"
+    L = []
+    L.append("/* Do not edit by hand: regenerate with  make regen  (needs python3-mpmath).")
+    L.append("   Tables are double precision; piece k of an octave table covers")
+    L.append("   [2^e (1 + s/4), 2^e (1 + (s+1)/4)) with index 4 (e - e0) + s, and holds")
+    L.append("   coefficients of powers of v = x - (piece mid-point), lowest first. */")
+    with multiprocessing.Pool() as pool:
+        for lines, rep in pool.map(run_section, range(len(SECTIONS)), chunksize=1):
+            L += lines
+            for r in rep:
+                sys.stderr.write(r + "\n")
+    block = "\n".join(L) + "\n"
+    with open(path) as fh:
+        src = fh.read()
+    i = src.index(BEGIN) + len(BEGIN) + 1
+    j = src.index(END)
+    new = src[:i] + block + src[j:]
+    if check:
+        if new != src:
+            sys.stderr.write("gen_coeffs: %s differs from the generator output\n" % path)
+            sys.exit(1)
+        sys.stderr.write("gen_coeffs: %s matches the generator\n" % path)
+        return
+    with open(path, "w") as fh:
+        fh.write(new)
+
+
+def gauss_legendre(n):
+    xs = []
+    ws = []
+    for i in range(1, n // 2 + 1):
+        x = mp.cos(mp.pi * (i - mp.mpf(1) / 4) / (n + HALF))
+        for _ in range(100):
+            p = mp.legendre(n, x)
+            dp = n * (x * p - mp.legendre(n - 1, x)) / (x * x - 1)
+            dx = p / dp
+            x -= dx
+            if abs(dx) < mp.mpf(10) ** -45:
+                break
+        dp = n * (x * mp.legendre(n, x) - mp.legendre(n - 1, x)) / (x * x - 1)
+        xs.append(rnd(x))
+        ws.append(rnd(2 / ((1 - x * x) * dp * dp)))
+    return xs, ws
+
+
+if __name__ == "__main__":
+    main()
