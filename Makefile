@@ -20,14 +20,23 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
               $(CC) -x c - -o /dev/null -lgsl -lgslcblas -lm >/dev/null 2>&1 && echo 1)
 GSL_LIBS = -lgsl -lgslcblas
 
-TEST_PROGS = $(B)/test_ref $(B)/test_roots
+TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl
 endif
 
+EXAMPLES = $(B)/pouliquen_system1
+
 .PHONY: all test bench strict regen check-generated clean run
 
-all: $(B)/.dir
+all: $(EXAMPLES)
+
+# The main job: Pouliquen's system 1 through the model (Figs. 5-6 as a table)
+run: $(B)/pouliquen_system1
+	$(B)/pouliquen_system1
+
+$(B)/%: examples/%.c granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -I. $< -o $@ -lm
 
 $(B)/.dir:
 	@mkdir -p $(B) && touch $@
@@ -36,6 +45,9 @@ $(B)/test_ref: tests/test_ref.c tests/ref_bessel.h tests/gf_test.h granflow.h | 
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
 $(B)/test_roots: tests/test_roots.c tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
+
+$(B)/test_model: tests/test_model.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
 $(B)/test_gsl: tests/test_gsl.c tests/gf_test.h granflow.h | $(B)/.dir

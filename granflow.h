@@ -142,8 +142,10 @@ typedef struct {
 } gf_root_result;
 
 /** Brent's method (inverse quadratic interpolation, secant, bisection) on a
- *  bracket [a, b] with f(a) f(b) <= 0.  Stops when the bracket is narrower
- *  than 2 (abs_tol + rel_tol |root|) or f(root) == 0.  Needs at most about
+ *  bracket [a, b] with f(a) f(b) <= 0.  Stops when the bracket [lo, hi]
+ *  holding the root is no wider than abs_tol + rel_tol |root| + 4 eps |root|
+ *  + 2 DBL_TRUE_MIN (eps = DBL_EPSILON: the floor lets zero tolerances end
+ *  at full precision instead of looping), or when f(root) == 0.  Needs at most about
  *  max_iter evaluations; Brent's method never needs more than ~ (log2 of
  *  (b - a)/tol)^2 of them and usually ~ log2 of it / 3.
  *  Returns GF_OK; GF_EINVAL for a NaN/inf end point or tolerance, a, b not
@@ -158,9 +160,10 @@ GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_to
  *  strictly inside the current bracket and is at most half the step before
  *  last, otherwise the bracket is bisected; so it cannot diverge, and with
  *  no Newton step accepted it still ends after at most ~ log2((b-a)/tol)
- *  bisections.  Stops when the bracket or the step is within
- *  abs_tol + rel_tol |x| (+ 2 eps |x|), or f(x) == 0; at most max_iter calls
- *  of fdf after the end points.  Statuses as gf_root_brent. */
+ *  bisections.  With tol = abs_tol + rel_tol |x| + eps |x| + DBL_TRUE_MIN
+ *  it stops when the last step is at most tol, the bracket at most 2 tol,
+ *  or f(x) == 0; at most max_iter calls of fdf after the two end points.
+ *  Statuses as gf_root_brent. */
 GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
                          gf_real abs_tol, gf_real rel_tol, int max_iter,
                          gf_root_result *out);
@@ -1149,6 +1152,12 @@ static inline void gf__div_sqrt_dd(double rh, double rl, double x, double *qh, d
 static double gf__bessel_i(int n, double x, int scaled)
 {
     double ax = fabs(x), r;
+    if (ax < 1e-20) {
+        /* I0 = 1 + x^2/4, I1 = x/2 (1 + x^2/8): the x^2 terms are below an
+           ulp; this also keeps the sign of I1(-0) and of subnormal x */
+        if (n == 0) return scaled ? exp(-ax) : 1.0;
+        return 0.5 * x;
+    }
     if (ax < 2.0) {
         /* x (not |x|) multiplies I1's series so that I1(-0) = -0 */
         double t = ax * ax, h, l, e;
@@ -1163,17 +1172,25 @@ static double gf__bessel_i(int n, double x, int scaled)
         e = exp(-ax);
         return gf__mul_dd(e, 0.0, h, l);
     }
-    if (!(ax <= GF__DBL_MAX)) {
+    if (!(ax <= GF__DBL_MAX) || (ax > 714.0 && !scaled)) {
         if (ax != ax) return x + x;
-        r = scaled ? 0.0 : HUGE_VAL;
+        r = scaled ? 0.0 : HUGE_VAL; /* I0(x), |I1(x)| > DBL_MAX beyond 713.99 */
+    } else if (ax > 1e300) {
+        /* beyond the verified range: avoid the split products overflowing */
+        double rh, rl;
+        gf__r_scaled(n, ax, &rh, &rl);
+        r = rh / sqrt(ax);
     } else {
         double rh, rl, qh, ql;
         gf__r_scaled(n, ax, &rh, &rl);
         gf__div_sqrt_dd(rh, rl, ax, &qh, &ql);
         if (scaled) {
             r = qh + ql;
-        } else if (ax < 709.0) {
+        } else if (ax < 600.0) {
             r = gf__mul_dd(exp(ax), 0.0, qh, ql);
+        } else if (ax < 709.0) {
+            /* Dekker's split needs |factor| < 2^995: scale by 2^-128 exactly */
+            r = gf__mul_dd(exp(ax) * 2.938735877055719e-39, 0.0, qh, ql) * 3.402823669209385e38;
         } else {
             double h = exp(0.5 * ax); /* exp(ax) itself would overflow first */
             r = gf__mul_dd(h, 0.0, qh, ql) * h;

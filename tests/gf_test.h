@@ -27,14 +27,14 @@ static int gf_test_failed = 0;
         }                                                                     \
     } while (0)
 
-static int gf_test_finish(const char *name)
+static inline int gf_test_finish(const char *name)
 {
     printf("%s: %d passed, %d failed\n", name, gf_test_passed, gf_test_failed);
     return gf_test_failed ? 1 : 0;
 }
 
 /* Spacing of doubles at |x| (for x = 0 the smallest subnormal). */
-static double gf_test_ulp(double x)
+static inline double gf_test_ulp(double x)
 {
     int e;
     x = fabs(x);
@@ -45,7 +45,7 @@ static double gf_test_ulp(double x)
 }
 
 /* The envelope of J and Y used by the accuracy specification. */
-static double gf_test_env(double x)
+static inline double gf_test_env(double x)
 {
     double v = sqrt(2.0 / (3.14159265358979323846 * fabs(x)));
     return v < 1.0 ? v : 1.0;
@@ -53,7 +53,7 @@ static double gf_test_env(double x)
 
 /* Error of `got` against the reference hi + lo (lo = exact - hi), in ulps of
  * the reference; hi and lo come from mpmath at >= 40 digits. */
-static double gf_test_ulp_err(double got, double hi, double lo)
+static inline double gf_test_ulp_err(double got, double hi, double lo)
 {
     if (isnan(got) || isnan(hi)) return (isnan(got) && isnan(hi)) ? 0.0 : HUGE_VAL;
     if (isinf(hi) || isinf(got)) return got == hi ? 0.0 : HUGE_VAL;
@@ -62,7 +62,7 @@ static double gf_test_ulp_err(double got, double hi, double lo)
 
 /* The specification's bound for J0, J1, Y0, Y1 at x with true value f:
  * 3 ulp where |f| >= env/2 or |x| < 0.5, else 4e-16 env(x) absolute. */
-static double gf_test_jy_bound(double x, double f)
+static inline double gf_test_jy_bound(double x, double f)
 {
     double env = gf_test_env(x);
     if (fabs(f) >= 0.5 * env || fabs(x) < 0.5) return 3.0 * gf_test_ulp(f);

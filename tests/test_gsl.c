@@ -33,20 +33,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* gf_test.h uses the C11 macro DBL_TRUE_MIN, which <float.h> does not
- * define under -std=c99, and compares 0.0 with the float INFINITY in a ?:
- * (-Wdouble-promotion).  Work around both here until gf_test.h is fixed. */
-#ifndef DBL_TRUE_MIN
-#define DBL_TRUE_MIN 0x1p-1074
-#endif
-#if defined(__GNUC__) || defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wdouble-promotion"
-#endif
 #include "gf_test.h"
-#if defined(__GNUC__) || defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -193,12 +180,48 @@ typedef struct {
     long failed;        /* points outside gsl.err + our_bound              */
     long gsl_err_big;   /* points where gsl.err > our_bound                 */
     long gsl_err_huge;  /* points where gsl.err > 10 our_bound              */
+    long mp_judged;     /* GSL outside its estimate: judged against mpmath  */
     double worst;       /* max (|diff| - gsl.err) / our_bound              */
     double worst_x;
     double worst_raw;   /* max |diff| / our_bound                           */
 } fstats;
 
 #define MAX_PRINT 6
+
+/* Points of the sets below where GSL is outside its OWN error estimate,
+ * established with mpmath 1.2.1 at 50 digits (hi = nearest double to the
+ * true value, lo = true - hi).  There the rule above cannot hold even for
+ * an exact granflow, so granflow is judged against mpmath instead:
+ * |granflow - (hi + lo)| <= our_bound.  Nothing else is exempted.
+ *
+ *   Y0(0x1.f0f6dfda1ffb5p-2 = 0.48531675118283185):
+ *       GSL -0.4663991406057198 +- 4.31e-16, true -0.46639914060571923062;
+ *       GSL is off by 5.67e-16 = 1.32 x its estimate; granflow
+ *       -0.46639914060571919 is off by 4.4e-17 (0.79 ulp).
+ *   Y0(0x1.f33eb51463c37p-2 = 0.48754389702748163):
+ *       GSL -0.46304445885009676 +- 4.29e-16, true -0.46304445885009617584;
+ *       GSL off by 5.87e-16 = 1.37 x its estimate; granflow
+ *       -0.46304445885009615 off by 2.4e-17 (0.43 ulp).
+ * More generally GSL's Y0 error estimate on (0, 1) is exceeded at ~0.7% of
+ * points, by up to 1.4x (3000-point scan of [0.05, 1] against mpmath), so a
+ * point only fails the GSL rule where granflow's own error is also large
+ * and of the opposite sign. */
+static const struct {
+    const char *fn;
+    double x, hi, lo;
+} gsl_wrong[] = {
+    {"Y0", 0x1.f0f6dfda1ffb5p-2, -0.46639914060571924, 1.1750436390305918e-17},
+    {"Y0", 0x1.f33eb51463c37p-2, -0.46304445885009615, -2.3592503991875496e-17},
+};
+
+/* index into gsl_wrong[] of (fn, x), or -1 */
+static int gsl_wrong_find(const char *fn, double x)
+{
+    int i;
+    for (i = 0; i < (int)(sizeof gsl_wrong / sizeof gsl_wrong[0]); i++)
+        if (gsl_wrong[i].x == x && strcmp(gsl_wrong[i].fn, fn) == 0) return i;
+    return -1;
+}
 
 static void compare_fn(const char *name, gf_f1 f, gsl_f1 g, int kind, const pointset *p,
                        double max_abs_x, fstats *st)
@@ -222,6 +245,17 @@ static void compare_fn(const char *name, gf_f1 f, gsl_f1 g, int kind, const poin
         if (r.err > 10.0 * b) st->gsl_err_huge++;
         e = (d - r.err) / b;
         if (!(d <= r.err + b)) {
+            int w = gsl_wrong_find(name, x);
+            if (w >= 0) {
+                double hi = gsl_wrong[w].hi, dm = fabs((v - hi) - gsl_wrong[w].lo);
+                double bm = kind == BOUND_JY ? gf_test_jy_bound(x, hi) : 3.0 * gf_test_ulp(hi);
+                printf("  %s at x = %.17g: GSL outside its estimate (mpmath); granflow is %.3g "
+                       "from the true value = %.3g of our bound (%.3g ulp)%s\n",
+                       name, x, dm, dm / bm, gf_test_ulp_err(v, hi, gsl_wrong[w].lo),
+                       dm <= bm ? "" : "  -> FAIL");
+                st->mp_judged++;
+                if (dm <= bm) continue;
+            }
             if (st->failed < MAX_PRINT)
                 printf("  %s mismatch: x = %.17g (%a)  granflow = %.17g  gsl = %.17g +- %.3g"
                        "  bound = %.3g  excess = %.3g\n",
@@ -270,6 +304,7 @@ static void check_i_edge(const char *name, gf_f1 f, gsl_f1 g, gsl_f1 gs, double 
 {
     long i;
     memset(st, 0, sizeof *st);
+    st->worst_ok = st->worst_gap = -D_INF;
     for (i = 0; i < p->n; i++) {
         double x = p->x[i], ax = fabs(x), v;
         gsl_sf_result r;
@@ -859,7 +894,6 @@ static void test_quad(void)
 int main(void)
 {
     gsl_set_error_handler_off();
-    (void)gf_test_ulp_err; /* part of the shared harness, unused here */
     test_bessel();
     test_zeros();
     test_roots();

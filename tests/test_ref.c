@@ -141,9 +141,11 @@ static void test_jy_accuracy(void)
 /* ------------------------------------------------------------------------ */
 
 /* Within |x| <= xmax: <= 3 ulp (asserted).  Beyond xmax the table's points
- * (finite true values) are reported; for the unscaled forms, points with
- * |x| <= 713.98 must be finite (the header: overflow only past 713.98). */
-static void i_check(const char *name, gf_fn1 f, const double (*ref)[3], size_t n, double xmax)
+ * (all with finite true values) are reported on a (*) row; for the unscaled
+ * forms, points with |x| <= 713.98 must not overflow (the header: I0, |I1|
+ * overflow to +inf for |x| > 713.98). */
+static void i_check(const char *name, gf_fn1 f, const double (*ref)[3], size_t n, double xmax,
+                    const char *in_name, const char *out_name)
 {
     size_t i, nin = 0, nout = 0, nfail = 0, ninf = 0, nfin_fail = 0, shown = 0;
     double max_in = 0.0, x_in = T_NAN, max_out = -1.0, x_out = T_NAN;
@@ -162,8 +164,7 @@ static void i_check(const char *name, gf_fn1 f, const double (*ref)[3], size_t n
             nout++;
             if (isinf(got)) {
                 ninf++;
-                if (fabs(x) <= 713.98) nfin_fail++;
-                if (nfin_fail && shown++ < 5)
+                if (fabs(x) <= 713.98 && nfin_fail++ < 5)
                     printf("  %s(%.17g) = %g, true %.17g\n", name, x, got, ref[i][1]);
             } else if (!(e <= max_out)) {
                 max_out = e;
@@ -171,9 +172,10 @@ static void i_check(const char *name, gf_fn1 f, const double (*ref)[3], size_t n
             }
         }
     }
-    printf("%-5s %5zu %8.2f %-15.9g | %4zu ", name, nin, max_in, x_in, nout);
-    if (max_out < 0.0) printf("%8s", "-");
-    else printf("%8.2f %.9g", max_out, x_out);
+    printf("%-3s %-23s %5zu %8.2f %.9g\n", name, in_name, nin, max_in, x_in);
+    printf("%-3s %-23s %5zu", name, out_name, nout);
+    if (max_out < 0.0) printf(" %8s", "-");
+    else printf(" %8.2f %.9g", max_out, x_out);
     if (ninf) printf("  (%zu overflowed)", ninf);
     printf("\n");
     GF_CHECK(nfail == 0, "%s: %zu of %zu points with |x| <= %g above 3 ulp", name, nfail, nin, xmax);
@@ -184,14 +186,13 @@ static void i_check(const char *name, gf_fn1 f, const double (*ref)[3], size_t n
 
 static void test_i_accuracy(void)
 {
-    printf("\nI vs mpmath: max error in ulp, bound 3 in the claimed range (left), reported beyond it\n");
-    printf("%-5s %5s %8s %-15s | %4s %8s %s\n", "fn", "pts", "ulp", "at x", "pts", "ulp", "at x");
-    printf("%-5s %-30s | %s\n", "", "|x| <= 700", "700 < |x| <= 713.987 (finite I)");
-    i_check("I0", gf_bessel_i0, ref_i0, NROWS(ref_i0), 700.0);
-    i_check("I1", gf_bessel_i1, ref_i1, NROWS(ref_i1), 700.0);
-    printf("%-5s %-30s | %s\n", "", "|x| <= 1e6", "1e6 < |x| <= DBL_MAX");
-    i_check("I0s", gf_bessel_i0_scaled, ref_i0s, NROWS(ref_i0s), 1e6);
-    i_check("I1s", gf_bessel_i1_scaled, ref_i1s, NROWS(ref_i1s), 1e6);
+    printf("\nI vs mpmath: max error in ulp (bound 3); (*) beyond the claimed range: reported\n");
+    printf("%-3s %-23s %5s %8s %s\n", "fn", "range", "pts", "ulp", "at x");
+    i_check("I0", gf_bessel_i0, ref_i0, NROWS(ref_i0), 700.0, "|x| <= 700", "700 < |x| < 713.987 (*)");
+    i_check("I1", gf_bessel_i1, ref_i1, NROWS(ref_i1), 700.0, "|x| <= 700", "700 < |x| < 713.987 (*)");
+    i_check("I0s", gf_bessel_i0_scaled, ref_i0s, NROWS(ref_i0s), 1e6, "|x| <= 1e6", "|x| > 1e6 (*)");
+    i_check("I1s", gf_bessel_i1_scaled, ref_i1s, NROWS(ref_i1s), 1e6, "|x| <= 1e6", "|x| > 1e6 (*)");
+    printf("(I0s, I1s = e^-|x| I0, e^-|x| I1)\n");
 }
 
 /* ------------------------------------------------------------------------ */
@@ -399,7 +400,7 @@ static void test_special(void)
 /* ------------------------------------------------------------------------ */
 
 /* Over one table's x >= 0: jy01's output `which` (0 j0, 1 y0, 2 j1, 3 y1)
- * within the accuracy bound; counts of outputs differing bitwise from the
+ * within the accuracy bound (asserted for x <= 4e6, as in jy_check); counts of outputs differing bitwise from the
  * separate functions at x < 1 and x >= 1; statuses. */
 static void jy01_table(const double (*ref)[3], size_t n, int which, size_t *nbad, size_t *diff_lo,
                        size_t *diff_hi, size_t *nstatus, size_t *npts)
@@ -414,7 +415,7 @@ static void jy01_table(const double (*ref)[3], size_t n, int which, size_t *nbad
         (*npts)++;
         status = gf_bessel_jy01(x, &v[0], &v[1], &v[2], &v[3]);
         if (status != GF_OK) (*nstatus)++;
-        if (!jy_point(&st, x, ref[i][1], ref[i][2], v[which])) {
+        if (!jy_point(&st, x, ref[i][1], ref[i][2], v[which]) && x <= 4e6) {
             if ((*nbad)++ < 5)
                 printf("  jy01(%.17g) output %d = %.17g, true %.17g\n", x, which, v[which],
                        ref[i][1]);
@@ -442,7 +443,7 @@ static void test_jy01(void)
     jy01_table(ref_y1, NROWS(ref_y1), 3, &nbad, &diff_lo, &diff_hi, &nstatus, &npts);
     printf("\njy01: %zu points; outputs differing bitwise from the separate functions: "
            "%zu at x < 1, %zu at x >= 1\n", npts, diff_lo, diff_hi);
-    GF_CHECK(nbad == 0, "jy01: %zu outputs outside the J/Y bound", nbad);
+    GF_CHECK(nbad == 0, "jy01: %zu outputs with x <= 4e6 outside the J/Y bound", nbad);
     GF_CHECK(nstatus == 0, "jy01: %zu points with x >= 0 not GF_OK", nstatus);
 
     ok = 1;
@@ -489,7 +490,7 @@ static void test_sanity(void)
     /* Wronskian J1 Y0 - J0 Y1 = 2/(pi x); Nicholson: (pi x/2)(J0^2 + Y0^2)
        increases to 1, (pi x/2)(J1^2 + Y1^2) decreases to 1. */
     okw = okn = 1;
-    for (x = 1e-3; x < 4.2e6; x *= 1.003) {
+    for (x = 1e-3; x <= 4e6; x *= 1.003) {
         double j0v = gf_bessel_j0(x), y0v = gf_bessel_y0(x), j1v = gf_bessel_j1(x),
                y1v = gf_bessel_y1(x), h = 0.5 * pi * x;
         double w = (j1v * y0v - j0v * y1v) * h;
@@ -503,8 +504,8 @@ static void test_sanity(void)
             okn = 0;
         }
     }
-    GF_CHECK(okw, "Wronskian J1 Y0 - J0 Y1 = 2/(pi x) to 1e-14 on [1e-3, 4.2e6]");
-    GF_CHECK(okn, "(pi x/2)(J0^2+Y0^2) <= 1 <= (pi x/2)(J1^2+Y1^2) on [1e-3, 4.2e6]");
+    GF_CHECK(okw, "Wronskian J1 Y0 - J0 Y1 = 2/(pi x) to 1e-14 on [1e-3, 4e6]");
+    GF_CHECK(okn, "(pi x/2)(J0^2+Y0^2) <= 1 <= (pi x/2)(J1^2+Y1^2) on [1e-3, 4e6]");
 
     /* I: increasing, I0 > I1 > 0 for x > 0; e^-x I0 decreasing, 0 < e^-x I1 < e^-x I0 <= 1 */
     ok = 1;

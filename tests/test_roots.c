@@ -7,20 +7,7 @@
 #include <float.h>
 #include <stdio.h>
 
-/* gf_test.h uses the C11 macro DBL_TRUE_MIN, which <float.h> does not
- * define under -std=c99, and compares 0.0 with the float INFINITY in a ?:
- * (-Wdouble-promotion).  Work around both here until gf_test.h is fixed. */
-#ifndef DBL_TRUE_MIN
-#define DBL_TRUE_MIN 0x1p-1074
-#endif
-#if defined(__GNUC__) || defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wdouble-promotion"
-#endif
 #include "gf_test.h"
-#if defined(__GNUC__) || defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #define U53 0x1p-53 /* unit roundoff */
 /* INFINITY and NAN are float; as double they do not trip -Wdouble-promotion */
@@ -692,9 +679,6 @@ static void test_quad(void)
 
 int main(void)
 {
-    (void)gf_test_env;
-    (void)gf_test_ulp_err;
-    (void)gf_test_jy_bound;
     printf("Root finders: brent\n");
     test_root_edges(0);
     printf("Root finders: newton\n");

@@ -233,7 +233,7 @@ def jy_points(name, seed):
                        rels=(1e-12, 1e-8))
     for b in JY_BREAKS:
         pts += breakpoint_cluster(b)
-    pts += loguni(rng, 1e4, 4e6, 120)
+    pts += loguni(rng, 1e4, 4e6, 300)
     pts += [4e6, down(4e6), 3999999.5, 1e5, 1e6]
     pts += TINY
     # Y1 ~ -2/(pi x) reaches -DBL_MAX near x = 3.54e-309 (subnormal x)
