@@ -97,10 +97,13 @@ GFDEF const char *gf_strerror(int status);
  *   J0 J1 Y0 Y1: <= 3 ulp where |f(x)| >= env(x)/2, env = min(1, sqrt(2/(pi x))),
  *                and for |x| < 0.5; absolute error <= 4e-16 env(x) elsewhere
  *                (near zeros); verified for |x| <= 1e4 (tested to 4e6).
- *   I0 I1:       <= 3 ulp on |x| <= 700;  scaled forms <= 3 ulp on |x| <= 1e6.
+ *   I0 I1:       <= 3 ulp on |x| <= 700 (measured <= 2.4 ulp up to the
+ *                overflow thresholds 713.9869 for I0, 713.9876 for I1);
+ *                scaled forms <= 3 ulp on |x| <= 1e6.
  * Special values: NaN -> NaN.  J0(+-inf) = J1(+-inf) = 0, J0 even, J1 odd.
  *   Y0(0) = Y1(0) = -inf, Y(x < 0) = NaN, Y(+inf) = 0.  I0 even, I1 odd;
- *   I0(x), |I1(x)| overflow to +inf for |x| > 713.98; the scaled forms
+ *   I0(x), |I1(x)| overflow to +inf past |x| = 713.9869 (I0), 713.9876 (I1);
+ *   the scaled forms
  *   e^-|x| I(x) never overflow and tend to 0 as |x| -> inf.               */
 
 GFDEF gf_real gf_bessel_j0(gf_real x);        /**< J0(x), Bessel first kind  */
@@ -145,12 +148,14 @@ typedef struct {
  *  bracket [a, b] with f(a) f(b) <= 0.  Stops when the bracket [lo, hi]
  *  holding the root is no wider than abs_tol + rel_tol |root| + 4 eps |root|
  *  + 2 DBL_TRUE_MIN (eps = DBL_EPSILON: the floor lets zero tolerances end
- *  at full precision instead of looping), or when f(root) == 0.  Needs at most about
- *  max_iter evaluations; Brent's method never needs more than ~ (log2 of
- *  (b - a)/tol)^2 of them and usually ~ log2 of it / 3.
- *  Returns GF_OK; GF_EINVAL for a NaN/inf end point or tolerance, a, b not
- *  bracketing a root, f returning NaN, negative tolerances with both zero,
- *  max_iter < 1 or out == NULL; GF_ENOCONV when max_iter evaluations did not
+ *  at full precision instead of looping), or when f(root) == 0.  At most
+ *  max_iter calls of f after the two end points.  Brent's method falls back
+ *  to bisection whenever interpolation does not shrink the bracket fast
+ *  enough, so it never needs more than about (log2((b - a)/tol))^2 calls;
+ *  on smooth functions it needs a handful (see README).
+ *  Returns GF_OK; GF_EINVAL for a NaN/inf end point or tolerance, a
+ *  negative tolerance, a, b not bracketing a root, f returning NaN,
+ *  max_iter < 1 or out == NULL; GF_ENOCONV when max_iter calls did not
  *  reach the tolerance (out holds the best bracket so far). */
 GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
                         gf_real rel_tol, int max_iter, gf_root_result *out);
@@ -163,7 +168,8 @@ GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_to
  *  bisections.  With tol = abs_tol + rel_tol |x| + eps |x| + DBL_TRUE_MIN
  *  it stops when the last step is at most tol, the bracket at most 2 tol,
  *  or f(x) == 0; at most max_iter calls of fdf after the two end points.
- *  Statuses as gf_root_brent. */
+ *  A non-finite derivative or Newton step only makes that step a
+ *  bisection.  Statuses as gf_root_brent. */
 GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
                          gf_real abs_tol, gf_real rel_tol, int max_iter,
                          gf_root_result *out);
@@ -1328,6 +1334,18 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, double x0, double a, double b,
         if (fabs(hi - lo) <= 2.0 * tol) return GF_OK;
         if (it >= max_iter) return GF_ENOCONV;
         xn = x - fx / dfx;
+        if (gf__finite(xn) && fabs(xn - x) <= tol && xn >= (lo < hi ? lo : hi) &&
+            xn <= (lo < hi ? hi : lo)) {
+            /* converged: the step is within tolerance and stays in the closed
+               bracket (x itself may be an end of it, so the strict test below
+               would reject this step and bisect for nothing) */
+            x = xn;
+            fdf(x, ctx, &fx, &dfx);
+            it++;
+            if (fx != fx) { gf__root_fill(out, GF__NAN, GF__NAN, lo, hi, it); return GF_EINVAL; }
+            gf__root_fill(out, x, fx, lo, hi, it);
+            return GF_OK;
+        }
         if (gf__finite(xn) && ((xn > lo && xn < hi) || (xn > hi && xn < lo)) &&
             fabs(xn - x) <= 0.5 * fabs(dx_old)) {
             dx_old = dx;

@@ -1,6 +1,7 @@
 /* Differential tests of granflow against GSL (libgsl-dev).
  *
  *   Bessel J0 J1 Y0 Y1 I0 I1, e^-|x| I0, e^-|x| I1 : >= 10^6 points each
+ *   gf_bessel_jy01 (its four outputs): >= 10^6 points each
  *   zeros of J0 and J1, s = 1..1000
  *   gf_root_brent / gf_root_newton vs gsl_root_fsolver_brent
  *   gf_quad_gauss_legendre vs gsl_integration_qag (GAUSS61)
@@ -59,6 +60,11 @@ static uint64_t rng_next(void)
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
     return z ^ (z >> 31);
 }
+
+/* Each point set starts from its own seed, so that adding or changing one
+ * set does not move the points of the others (the mpmath-checked points in
+ * gsl_wrong[] below are tied to these sequences). */
+static void rng_seed(uint64_t set) { rng_state = 0x243F6A8885A308D3u ^ (set * 0x9E3779B97F4A7C15u); }
 
 /* uniform on [0, 1) */
 static double rng_u01(void) { return (double)(rng_next() >> 11) * U53; }
@@ -194,24 +200,20 @@ typedef struct {
  * an exact granflow, so granflow is judged against mpmath instead:
  * |granflow - (hi + lo)| <= our_bound.  Nothing else is exempted.
  *
- *   Y0(0x1.f0f6dfda1ffb5p-2 = 0.48531675118283185):
- *       GSL -0.4663991406057198 +- 4.31e-16, true -0.46639914060571923062;
- *       GSL is off by 5.67e-16 = 1.32 x its estimate; granflow
- *       -0.46639914060571919 is off by 4.4e-17 (0.79 ulp).
- *   Y0(0x1.f33eb51463c37p-2 = 0.48754389702748163):
- *       GSL -0.46304445885009676 +- 4.29e-16, true -0.46304445885009617584;
- *       GSL off by 5.87e-16 = 1.37 x its estimate; granflow
- *       -0.46304445885009615 off by 2.4e-17 (0.43 ulp).
+ *   Y0(0x1.ebce88b9930efp-2 = 0.48028005249649558):
+ *       GSL -0.47403429939337199 +- 4.34e-16, true -0.47403429939337145265;
+ *       GSL is off by 5.41e-16 = 1.25 x its estimate; granflow
+ *       -0.47403429939337138 is off by 6.9e-17 (1.25 ulp, 0.42 of our bound).
  * More generally GSL's Y0 error estimate on (0, 1) is exceeded at ~0.7% of
  * points, by up to 1.4x (3000-point scan of [0.05, 1] against mpmath), so a
- * point only fails the GSL rule where granflow's own error is also large
- * and of the opposite sign. */
+ * point can fail the GSL rule while granflow is well inside its bound; a new
+ * such point (after a change of the point sets) must be checked the same way
+ * and added here, never absorbed by a wider bound. */
 static const struct {
     const char *fn;
     double x, hi, lo;
 } gsl_wrong[] = {
-    {"Y0", 0x1.f0f6dfda1ffb5p-2, -0.46639914060571924, 1.1750436390305918e-17},
-    {"Y0", 0x1.f33eb51463c37p-2, -0.46304445885009615, -2.3592503991875496e-17},
+    {"Y0", 0x1.ebce88b9930efp-2, -0.47403429939337144, -1.381406843739257e-17},
 };
 
 /* index into gsl_wrong[] of (fn, x), or -1 */
@@ -360,6 +362,18 @@ static void check_i_edge(const char *name, gf_f1 f, gsl_f1 g, gsl_f1 gs, double 
     }
 }
 
+/* gf_bessel_jy01 with all four outputs requested, one of them returned */
+static gf_real jy01_pick(gf_real x, int k)
+{
+    gf_real v[4];
+    int st = gf_bessel_jy01(x, &v[0], &v[1], &v[2], &v[3]);
+    return st == GF_OK ? v[k] : D_NAN;
+}
+static gf_real jy01_j0(gf_real x) { return jy01_pick(x, 0); }
+static gf_real jy01_y0(gf_real x) { return jy01_pick(x, 1); }
+static gf_real jy01_j1(gf_real x) { return jy01_pick(x, 2); }
+static gf_real jy01_y1(gf_real x) { return jy01_pick(x, 3); }
+
 static void test_bessel(void)
 {
     pointset pj = {0, 0, 0}, pi = {0, 0, 0}, ps = {0, 0, 0};
@@ -402,6 +416,7 @@ static void test_bessel(void)
 
     for (k = 0; k < 4; k++) {
         pj.n = 0;
+        rng_seed((uint64_t)(1 + k));
         ps_log(&pj, N_LOG, 1e-6, 1e4, 0);
         if (jy[k].neg) ps_log(&pj, N_NEG, 1e-6, 1e4, 1);
         if (jy[k].zeros >= 2) {
@@ -421,9 +436,56 @@ static void test_bessel(void)
                  jy[k].name, st.failed, st.tested, st.worst, st.worst_x);
     }
 
+    /* gf_bessel_jy01: the same rule for each of its four outputs, on
+     * log-uniform points, the first 50 zeros of each function and the
+     * breakpoints (x >= 0 only: it rejects x < 0) */
+    {
+        struct {
+            const char *name, *gname;
+            gf_f1 f;
+            gsl_f1 g;
+        } jo[4] = {{"jy01:J0", "J0", jy01_j0, gsl_sf_bessel_J0_e},
+                   {"jy01:Y0", "Y0", jy01_y0, gsl_sf_bessel_Y0_e},
+                   {"jy01:J1", "J1", jy01_j1, gsl_sf_bessel_J1_e},
+                   {"jy01:Y1", "Y1", jy01_y1, gsl_sf_bessel_Y1_e}};
+        gf_real o[4];
+        int st0, st1, st2;
+        pj.n = 0;
+        rng_seed(5);
+        ps_log(&pj, N_LOG, 1e-6, 1e4, 0);
+        gsl_y_zeros(gsl_sf_bessel_Y0_e, z, 50);
+        for (s = 0; s < 50; s++) ps_around(&pj, z[s]);
+        gsl_y_zeros(gsl_sf_bessel_Y1_e, z, 50);
+        for (s = 0; s < 50; s++) ps_around(&pj, z[s]);
+        for (s = 1; s <= 50; s++) {
+            ps_around(&pj, gsl_sf_bessel_zero_J0((unsigned)s));
+            ps_around(&pj, gsl_sf_bessel_zero_J1((unsigned)s));
+        }
+        for (s = 0; s < NELEM(bp_jy); s++) ps_around(&pj, bp_jy[s]);
+        for (k = 0; k < 4; k++) {
+            compare_fn(jo[k].gname, jo[k].f, jo[k].g, BOUND_JY, &pj, D_INF, &st);
+            print_stats(jo[k].name, &st);
+            GF_CHECK(st.failed == 0 && st.tested >= 1000000,
+                     "%s vs GSL: %ld of %ld points outside gsl.err + bound (worst excess %.3g "
+                     "at x = %.17g)",
+                     jo[k].name, st.failed, st.tested, st.worst, st.worst_x);
+        }
+        /* statuses: NaN or x < 0 -> GF_EINVAL with NaN outputs; NULL outputs ok */
+        o[0] = o[1] = o[2] = o[3] = 0.0;
+        st0 = gf_bessel_jy01(-1.0, &o[0], &o[1], &o[2], &o[3]);
+        st1 = gf_bessel_jy01(D_NAN, &o[0], &o[1], &o[2], &o[3]);
+        st2 = gf_bessel_jy01(7.5, NULL, &o[1], NULL, NULL);
+        GF_CHECK(st0 == GF_EINVAL && st1 == GF_EINVAL && isnan(o[0]) && isnan(o[2]) &&
+                     isnan(o[3]) && st2 == GF_OK && o[1] == jy01_y0(7.5) &&
+                     gf_bessel_jy01(7.5, NULL, NULL, NULL, NULL) == GF_OK,
+                 "gf_bessel_jy01: statuses (x < 0: %d, NaN: %d, NULL outputs: %d)", st0, st1,
+                 st2);
+    }
+
     for (k = 0; k < 4; k++) {
         pointset *p = ii[k].scaled ? &ps : &pi;
         p->n = 0;
+        rng_seed((uint64_t)(6 + k));
         ps_log(p, N_LOG, 1e-6, ii[k].lim, 0);
         ps_log(p, N_NEG, 1e-6, ii[k].lim, 1);
         for (s = 0; s < NELEM(bp_i); s++) {
@@ -648,9 +710,11 @@ static void test_roots(void)
                            rname[pb[i].kind], res.iterations, c.evals);
                 bad_iter++;
             }
-            /* tolerance on the root: the final bracket is < 2 (abs + rel |r|)
-             * wide and contains the root, plus the uncertainty of the
-             * reference root and 2 ulp of rounding noise of f near the root */
+            /* tolerance on the root: the final bracket is at most abs + rel |r|
+             * (+ 4 eps |r|) wide and contains the root; we allow twice that
+             * (GSL's stopping rule below is 2 abs + 2 rel min|x|), plus the
+             * uncertainty of the reference root and 2 ulp of rounding noise
+             * of f near the root */
             tol = 2.0 * (at + rt * fabs(pb[i].root)) + pb[i].root_err +
                   2.0 * gf_test_ulp(pb[i].root);
             fcheck = rf_eval(res.root, &c, NULL);
@@ -663,12 +727,14 @@ static void test_roots(void)
                            res.f_root, fcheck);
                 bad_gf++;
             }
+            /* documented stop: [lo, hi] no wider than abs_tol + rel_tol |root|
+             * + 4 eps |root| + 2 DBL_TRUE_MIN, or f(root) == 0 */
             if (st == GF_OK && res.f_root != 0.0 &&
-                !(res.hi - res.lo < 2.0 * (at + rt * fabs(res.root)) ||
-                  res.hi <= nextafter(res.lo, D_INF))) {
+                !(res.hi - res.lo <=
+                  at + rt * fabs(res.root) + 4.0 * DBL_EPSILON * fabs(res.root) + 0x1p-1073)) {
                 if (bad_br < MAX_PRINT)
                     printf("  gf_root_brent %s tol (%g, %g): final bracket [%.17g, %.17g] "
-                           "wider than 2 (abs + rel |root|)\n",
+                           "wider than abs + rel |root| + 4 eps |root|\n",
                            rname[pb[i].kind], at, rt, res.lo, res.hi);
                 bad_br++;
             }
@@ -755,7 +821,7 @@ static void test_roots(void)
  *    n = 16 with 4 panels makes T < 1e-30 for all five integrands; n = 8 with
  *    8 panels and n = 32 on one panel are also run, with their own T printed.
  *
- *  R (rounding): each of the N = n panels terms w_i h f(x_i) carries the
+ *  R (rounding): each of the N = n * panels terms w_i h f(x_i) carries the
  *    error of f (<= 4 u Fmax for these libm/GSL-based integrands), of the
  *    weight and the products (3 u), and of the node x_i = c + h t_i (|dx| <=
  *    3 u X with X = max(|a|, |b|), giving |f'| 3 u X); recursive summation of

@@ -376,6 +376,34 @@ static void test_paper_numbers(void)
     GF_CHECK(fabs(f.flux_error_surface - 0.07) < 0.005, "flux error 28 deg: %.4f", f.flux_error_surface);
 }
 
+static void test_beta(void)
+{
+    /* Sec. VII: "for deep flows of Pouliquen's system 1, beta = 0.18 +- 0.03
+       for alpha in {21, ..., 32} deg".  Reproduced with a1 = 1.5 (the value
+       of the paper's Figs. 6-7) at h = 100; with the theoretical a1 the mean
+       is 0.21.  Mean within the printed digit, spread within +-0.03. */
+    double a1v[2] = {1.5, GF_A1_THEORY}, mean[2], sd[2];
+    int k, a;
+    for (k = 0; k < 2; k++) {
+        gf_material m;
+        double s = 0.0, s2 = 0.0;
+        int n = 0;
+        gf_material_from_limits(20.7 * DEG, 32.8 * DEG, a1v[k], &m);
+        for (a = 21; a <= 32; a++) {
+            gf_flow f;
+            if (gf_flow_solve(&m, a * DEG, 100.0, &f) != GF_OK) continue;
+            s += f.beta;
+            s2 += f.beta * f.beta;
+            n++;
+        }
+        mean[k] = s / n;
+        sd[k] = sqrt(s2 / n - mean[k] * mean[k]);
+    }
+    printf("  beta, system 1, h = 100, alpha = 21..32 deg: a1 = 1.5: %.3f +- %.3f; theoretical a1: %.3f +- %.3f"
+           " (paper 0.18 +- 0.03)\n", mean[0], sd[0], mean[1], sd[1]);
+    GF_CHECK(fabs(mean[0] - 0.18) < 0.01 && sd[0] < 0.035, "beta deep: %.4f +- %.4f", mean[0], sd[0]);
+}
+
 int main(void)
 {
     test_constants();
@@ -387,5 +415,6 @@ int main(void)
     test_hstop_agitated();
     test_nu_inverse();
     test_paper_numbers();
+    test_beta();
     return gf_test_finish("test_model");
 }

@@ -351,14 +351,15 @@ static void test_root_edges(int nw)
                  m, max_iter, st, r.root, r.iterations);
     }
 
-    /* abs_tol = rel_tol = 0.  The header's stopping rule for Brent ("the
-     * bracket is narrower than 2 (abs_tol + rel_tol |root|) or f(root) == 0")
-     * can then only be met by f(root) == 0, so the search must end when the
-     * bracket collapses to adjacent doubles, within max_iter.  Two checks:
+    /* abs_tol = rel_tol = 0.  Brent's documented stop: the bracket [lo, hi]
+     * is no wider than abs_tol + rel_tol |root| + 4 eps |root| + 2
+     * DBL_TRUE_MIN, or f(root) == 0 -- with zero tolerances only the floor
+     * 4 eps |root| is left, so it must end at full precision, not loop.
+     * Two checks:
      * (1) both methods terminate (GF_OK, iterations <= max_iter) with the
      *     root within 2 ulp of the true root;
-     * (2) Brent: the final bracket has collapsed (adjacent doubles) or
-     *     f(root) == 0, as the documented rule requires.
+     * (2) Brent: the final bracket obeys the documented floor (or f(root)
+     *     == 0).
      * sqrt(2) is not a double and fl(x^2 - 2) != 0 near it; atan(1000 (x -
      * 0.3)) is exactly 0 at the double 0.3. */
     {
@@ -383,14 +384,16 @@ static void test_root_edges(int nw)
                 print_res("tolerance 0", nw, st, &r, ev);
                 ok = 0;
             }
-            if (!nw && st == GF_OK && !(r.f_root == 0.0 || r.hi <= nextafter(r.lo, D_INF)))
+            if (!nw && st == GF_OK &&
+                !(r.f_root == 0.0 ||
+                  r.hi - r.lo <= 4.0 * DBL_EPSILON * fabs(r.root) + 2.0 * 0x1p-1074))
                 ok2 = 0;
         }
         GF_CHECK(ok, "%s: abs_tol = rel_tol = 0 must terminate within max_iter at full precision",
                  m);
         if (!nw)
-            GF_CHECK(ok2, "brent: abs_tol = rel_tol = 0 stopped before the bracket collapsed "
-                          "and with f(root) != 0 (the header documents no such floor)");
+            GF_CHECK(ok2, "brent: abs_tol = rel_tol = 0: final bracket wider than the "
+                          "documented floor 4 eps |root| with f(root) != 0");
     }
 }
 
