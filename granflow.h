@@ -21,8 +21,10 @@
  * OPTIONS (define before the #include)
  *   GRANFLOW_IMPLEMENTATION  emit the definitions in this translation unit.
  *   GRANFLOW_STATIC          make every function static (private copy per TU).
- *   GRANFLOW_REAL            the floating type of the API, gf_real; default
- *                            double.  (Only double is implemented so far.)
+ *   GRANFLOW_REAL            the floating type of the API, gf_real: double
+ *                            (default) or float.  The float build uses float
+ *                            arithmetic, float libm calls (sqrtf, ...) and its
+ *                            own shorter tables only: for FPUs without double.
  *
  * CONVENTIONS
  *   Names start with gf_ (functions, types) or GF_ (macros, status codes);
@@ -53,6 +55,19 @@
 #ifndef GRANFLOW_REAL
 #define GRANFLOW_REAL double
 #endif
+/* GF__FLOAT is 1 for GRANFLOW_REAL float, 0 for double (token pasting lets
+   the preprocessor compare the type's name). */
+#define GF__PREC_float 1
+#define GF__PREC_double 2
+#define GF__CAT_(a, b) a##b
+#define GF__CAT(a, b) GF__CAT_(a, b)
+#if GF__CAT(GF__PREC_, GRANFLOW_REAL) == 1
+#define GF__FLOAT 1
+#elif GF__CAT(GF__PREC_, GRANFLOW_REAL) == 2
+#define GF__FLOAT 0
+#else
+#error "granflow: GRANFLOW_REAL must be float or double"
+#endif
 
 #ifdef GRANFLOW_STATIC
 #if defined(__GNUC__) || defined(__clang__)
@@ -78,7 +93,8 @@ typedef GRANFLOW_REAL gf_real;
 /** Status returned by every function that can fail.  Later versions only
  *  append codes; the values below never change. */
 enum gf_status {
-    GF_OK = 0,       /**< success: every output is finite and meaningful     */
+    GF_OK = 0,       /**< success: every output is meaningful (and finite,
+                          except the documented special values of Y at 0) */
     GF_EINVAL = 1,   /**< bad input: NaN, inf, out of range, NULL, no bracket */
     GF_ESTOPS = 2,   /**< the flow stops: angle <= alpha_min or h <= h_stop   */
     GF_EACCEL = 3,   /**< the flow accelerates: angle >= alpha_max            */
@@ -121,10 +137,11 @@ GFDEF gf_real gf_bessel_j0_zero(int s);
  *  NaN for s < 1. */
 GFDEF gf_real gf_bessel_j1_zero(int s);
 
-/** J0, Y0, J1 and Y1 at one x >= 1 for the price of about one of them
- *  (they share a modulus and a phase).  Any output pointer may be NULL.
- *  For x < 1 it evaluates the four functions separately.  Returns GF_EINVAL
- *  (outputs NaN) for NaN or x < 0, else GF_OK. */
+/** J0, Y0, J1 and Y1 at one x >= 0, bit-identical to the four separate
+ *  functions, for about the price of two of them (J_n and Y_n share a
+ *  modulus and a phase).  Any output pointer may be NULL.  Returns
+ *  GF_EINVAL (outputs NaN) for NaN or x < 0, else GF_OK (at x = 0 with the
+ *  special values Y0 = Y1 = -inf). */
 GFDEF int gf_bessel_jy01(gf_real x, gf_real *j0, gf_real *y0, gf_real *j1, gf_real *y1);
 
 /* ------------------------------------------------------------------------ */
@@ -197,7 +214,7 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n
  * NULL pointers give GF_EINVAL, never a silent NaN. */
 
 /** a1 of Jenkins' dense kinetic theory, 8 (1 + pi/12) / (5 sqrt(pi)) (Eq. 11). */
-#define GF_A1_THEORY 1.1390305137971455
+#define GF_A1_THEORY ((gf_real)1.1390305137971455)
 
 /** A granular material: internal friction mu_E (Eq. 8), effective
  *  restitution e_eff (Eq. 18) and the shear-stress constant a1 (Eq. 11). */
@@ -368,11 +385,361 @@ GFDEF gf_real gf_g12(gf_real nu);
 extern "C" {
 #endif
 
+/* ------------------------------------------------------------------------ */
+/* Precision: every literal is GF__K(c) and every libm call a GF__ macro, so  */
+/* the float build does float arithmetic only (no promotion to double).      */
+/* ------------------------------------------------------------------------ */
+#if GF__FLOAT
+#define GF__K(c) c##f
+#define GF__SQRT sqrtf
+#define GF__EXP expf
+#define GF__LOG logf
+#define GF__SIN sinf
+#define GF__COS cosf
+#define GF__TAN tanf
+#define GF__ATAN atanf
+#define GF__ATAN2 atan2f
+#define GF__FABS fabsf
+#define GF__FMA fmaf
+#define GF__POW powf
+#define GF__HUGE HUGE_VALF
+#define GF__RMAX 3.40282347e38f       /* FLT_MAX */
+#define GF__EPS 1.1920929e-7f         /* FLT_EPSILON */
+#define GF__TRUE_MIN 1.40129846e-45f  /* smallest subnormal */
+#define GF__SPLIT 4097.0f             /* Veltkamp split at 12 bits */
+#define GF__RED_MAX 12288.0f          /* Cody-Waite with k < 2^14 */
+#define GF__BIG 1e30f
+#define GF__I_SPLIT_MAX 60.0f         /* exp(x) below 2^86: Dekker's split is safe */
+#define GF__I_EXP_MAX 88.0f           /* expf overflows at 88.72 */
+#define GF__I_OVF 92.0f               /* I0, I1 > FLT_MAX beyond 91.9 */
+#define GF__I_SCALE_DN 5.42101086e-20f /* 2^-64 */
+#define GF__I_SCALE_UP 1.84467441e19f  /* 2^64 */
+#define GF__MANT_BITS 23
+#define GF__EXP_BIAS 127
+typedef uint32_t gf__ubits;
+#if defined(FP_FAST_FMAF) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#define GF__HAVE_FMA 1
+#else
+#define GF__HAVE_FMA 0
+#endif
+#else
+#define GF__K(c) c
+#define GF__SQRT sqrt
+#define GF__EXP exp
+#define GF__LOG log
+#define GF__SIN sin
+#define GF__COS cos
+#define GF__TAN tan
+#define GF__ATAN atan
+#define GF__ATAN2 atan2
+#define GF__FABS fabs
+#define GF__FMA fma
+#define GF__POW pow
+#define GF__HUGE HUGE_VAL
+#define GF__RMAX 1.7976931348623157e308  /* DBL_MAX */
+#define GF__EPS 2.220446049250313e-16    /* DBL_EPSILON */
+#define GF__TRUE_MIN 4.9406564584124654e-324
+#define GF__SPLIT 134217729.0            /* Veltkamp split at 27 bits */
+#define GF__RED_MAX 4194304.0            /* Cody-Waite with k < 2^23 */
+#define GF__BIG 1e300
+#define GF__I_SPLIT_MAX 600.0            /* exp(x) below 2^866: Dekker's split is safe */
+#define GF__I_EXP_MAX 709.0              /* exp overflows at 709.78 */
+#define GF__I_OVF 714.0                  /* I0, I1 > DBL_MAX beyond 713.99 */
+#define GF__I_SCALE_DN 2.938735877055719e-39 /* 2^-128 */
+#define GF__I_SCALE_UP 3.402823669209385e38  /* 2^128 */
+#define GF__MANT_BITS 52
+#define GF__EXP_BIAS 1023
+typedef uint64_t gf__ubits;
+#if defined(FP_FAST_FMA) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#define GF__HAVE_FMA 1
+#else
+#define GF__HAVE_FMA 0
+#endif
+#endif
+
 /* BEGIN GENERATED COEFFICIENTS (tools/gen_coeffs.py) */
 /* Do not edit by hand: regenerate with  make regen  (needs python3-mpmath).
-   Tables are double precision; piece k of an octave table covers
+   Each table exists in binary32 (float build) and binary64; piece k of an octave table covers
    [2^e (1 + s/4), 2^e (1 + (s+1)/4)) with index 4 (e - e0) + s, and holds
    coefficients of powers of v = x - (piece mid-point), lowest first. */
+#if GF__FLOAT /* ---- binary32 tables: GRANFLOW_REAL float ---- */
+/* pi/4 = GF__PIO4_1 + GF__PIO4_2 + GF__PIO4_3; the first two have at most
+   10 significant bits, so k * part is exact for integers |k| < 2^14. */
+#define GF__PIO4_1 0.78515625f
+#define GF__PIO4_2 0.000241279602f
+#define GF__PIO4_3 6.33795423e-07f
+#define GF__PI_HI 3.14159274f
+#define GF__PI_LO -8.74227766e-08f
+#define GF__TWO_OVER_PI 0.636619747f
+#define GF__TWO_OVER_PI_LO 2.5682553e-08f
+#define GF__J01 2.40482545f
+#define GF__LAMBDA0 1.06568587f
+/* J0(x) on [1,2): {c0_hi, c0_lo, c1, ...} */
+static const float gf__J0_mid[4][9] = {
+  {0.707759261f, 1.0010649e-09f, -0.478081733f, -0.141398862f, 0.0586189814f, 0.00811737776f, -0.00241891341f, -0.000215547698f, 5.00821661e-05f},
+  {0.580346644f, -2.62538844e-08f, -0.537331164f, -0.0947801471f, 0.0651641637f, 0.00491978182f, -0.00267407601f, -0.000123021659f, 5.51798657e-05f},
+  {0.441124827f, 3.76451981e-09f, -0.57224834f, -0.0444859974f, 0.0683818161f, 0.00149239623f, -0.00278500887f, -2.42337865e-05f, 5.72072895e-05f},
+  {0.296353936f, 4.63220085e-09f, -0.581630945f, 0.00692460965f, 0.068133831f, -0.00198031962f, -0.00274641113f, 7.53272398e-05f, 5.60612971e-05f},
+};
+/* J1(x) on [1,2): {c0_hi, c0_lo, c1, ...} */
+static const float gf__J1_mid[4][6] = {
+  {0.478081733f, 3.38848793e-09f, 0.282797635f, -0.175856918f, -0.0324442536f, 0.0120877204f},
+  {0.537331164f, 2.77011036e-08f, 0.189560235f, -0.195492461f, -0.0196647104f, 0.0133628361f},
+  {0.57224834f, 1.27616913e-08f, 0.0889719874f, -0.205145434f, -0.00596674485f, 0.0139172236f},
+  {0.581630945f, -2.02083577e-08f, -0.0138491848f, -0.204401463f, 0.0079124514f, 0.0137243904f},
+};
+/* Y0(x) on [1,2): {c0_hi, c0_lo, c1, ...} */
+static const float gf__Y0_mid[4][8] = {
+  {0.179368719f, 4.20296953e-09f, 0.678382277f, -0.391187608f, 0.0921695381f, -0.0790969431f, 0.0701097995f, -0.0520729087f},
+  {0.325703233f, 1.41183509e-08f, 0.496230483f, -0.343299061f, 0.0442617238f, -0.0256088804f, 0.0254325308f, -0.0156423971f},
+  {0.428917557f, 3.8920831e-09f, 0.331694424f, -0.316518605f, 0.0305792093f, -0.00474685058f, 0.010627402f, -0.00592135498f},
+  {0.492527038f, 4.24883195e-09f, 0.179048017f, -0.294009656f, 0.03091502f, 0.00417712145f, 0.00454172119f, -0.00270789652f},
+};
+/* Y1(x) on [1,2): {c0_hi, c0_lo, c1, ...} */
+static const float gf__Y1_mid[4][9] = {
+  {-0.678382277f, 1.26993376e-08f, 0.782375157f, -0.276534259f, 0.316414505f, -0.34507516f, 0.307299823f, -0.280358195f, 0.250669301f},
+  {-0.496230483f, -2.60942756e-09f, 0.686598122f, -0.132791355f, 0.102440804f, -0.125843406f, 0.0928387791f, -0.0675611198f, 0.0495427176f},
+  {-0.331694424f, 8.84168516e-10f, 0.63303721f, -0.0917395204f, 0.0189887695f, -0.0527331755f, 0.0352654122f, -0.0206799954f, 0.0128144268f},
+  {-0.179048017f, -2.82877544e-09f, 0.588019311f, -0.0927457511f, -0.0167080592f, -0.0225608461f, 0.0161654782f, -0.00756625319f, 0.00399449514f},
+};
+/* F0(x) = (pi x/2)(J0^2 + Y0^2) - 1 on [2,32) */
+static const float gf__F0_tab[16][7] = {
+  {-0.0198882576f, 0.0148841338f, -0.00816398766f, 0.00392769044f, -0.0017610651f, 0.000771962223f, -0.000323500251f},
+  {-0.0140866917f, 0.00897439849f, -0.00419710018f, 0.00172031717f, -0.00065559661f, 0.000242140828f, -8.56795523e-05f},
+  {-0.0104683517f, 0.00580128003f, -0.00236491486f, 0.000845193339f, -0.000280584325f, 8.98245125e-05f, -2.75867606e-05f},
+  {-0.0080684172f, 0.00395341823f, -0.00142793637f, 0.000452516892f, -0.0001331846f, 3.76868447e-05f, -1.02416616e-05f},
+  {-0.00575043447f, 0.00239782594f, -0.000739112671f, 0.000200151393f, -5.03691408e-05f, 1.23709542e-05f, -2.86933528e-06f},
+  {-0.0039321105f, 0.00136580109f, -0.000351754745f, 7.97481771e-05f, -1.68175229e-05f, 3.43832767e-06f, -6.68536302e-07f},
+  {-0.00285229785f, 0.000847967865f, -0.000187347585f, 3.6498488e-05f, -6.62086904e-06f, 1.16019567e-06f, -1.94249537e-07f},
+  {-0.00216081715f, 0.000561053923f, -0.000108448578f, 1.85092358e-05f, -2.94430492e-06f, 4.5148326e-07f, -6.63658284e-08f},
+  {-0.00151290034f, 0.000329831586f, -5.3630185e-05f, 7.70977204e-06f, -1.03448724e-06f, 1.36277933e-07f, -1.6911514e-08f},
+  {-0.00101922255f, 0.000182894015f, -2.45164956e-05f, 2.9099549e-06f, -3.22710378e-07f, 3.48747662e-08f, -3.58452112e-09f},
+  {-0.000732473971f, 0.000111616253f, -1.27184039e-05f, 1.28447709e-06f, -1.21295884e-07f, 1.11141052e-08f, -9.74208048e-10f},
+  {-0.000551481091f, 7.29993117e-05f, -7.23056746e-06f, 6.35181436e-07f, -5.2201905e-08f, 4.15162971e-09f, -3.17064458e-10f},
+  {-0.000383824372f, 4.24307655e-05f, -3.51221297e-06f, 2.57942816e-07f, -1.77374293e-08f, 1.20282428e-09f, -7.68860808e-11f},
+  {-0.000257373496f, 2.33174414e-05f, -1.58261389e-06f, 9.53651238e-08f, -5.38226885e-09f, 2.96922792e-10f, -1.55969595e-11f},
+  {-0.000184453151f, 1.41537321e-05f, -8.13891347e-07f, 4.15658619e-08f, -1.98868566e-09f, 9.25296645e-11f, -4.1234338e-12f},
+  {-0.000138629955f, 9.22483378e-06f, -4.60103934e-07f, 2.03855812e-08f, -8.46287651e-10f, 3.40568719e-11f, -1.31753083e-12f},
+};
+/* phi0(x) = theta0(x) - x + 1 pi/4 on [2,32) */
+static const float gf__P0_tab[16][6] = {
+  {-0.0515972711f, 0.0202918276f, -0.00774681475f, 0.00291119423f, -0.00110221922f, 0.000412378111f},
+  {-0.0430815071f, 0.0142879616f, -0.00461623957f, 0.00146727951f, -0.000466639351f, 0.000146599021f},
+  {-0.0369331688f, 0.010579098f, -0.00296230055f, 0.000816640502f, -0.000224477539f, 6.09608433e-05f},
+  {-0.0322943926f, 0.00813404657f, -0.00200898224f, 0.000489088008f, -0.000118522061f, 2.83888239e-05f},
+  {-0.0271492004f, 0.0057836934f, -0.00121274486f, 0.000251163496f, -5.23406597e-05f, 1.06649859e-05f},
+  {-0.022369951f, 0.00394763285f, -0.000688281958f, 0.000118804819f, -2.05616216e-05f, 3.49725019e-06f},
+  {-0.0190091934f, 0.00286045671f, -0.000426406012f, 6.3047708e-05f, -9.33167757e-06f, 1.36218819e-06f},
+  {-0.0165201798f, 0.00216549635f, -0.000281740533f, 3.64115294e-05f, -4.70683881e-06f, 6.01634156e-07f},
+  {-0.0138028385f, 0.00151519268f, -0.000165402977f, 1.79659892e-05f, -1.97672807e-06f, 2.12817142e-07f},
+  {-0.0113159483f, 0.00102026248f, -9.16304052e-05f, 8.1997423e-06f, -7.40024575e-07f, 6.57857697e-08f},
+  {-0.00958629139f, 0.000733010878f, -5.5888926e-05f, 4.24976861e-06f, -3.25099023e-07f, 2.45952894e-08f},
+  {-0.00831431057f, 0.000551785401f, -3.65395572e-05f, 2.41460316e-06f, -1.60278219e-07f, 1.05493578e-08f},
+  {-0.0069333897f, 0.000383971783f, -2.1229871e-05f, 1.1721387e-06f, -6.58164012e-08f, 3.62321706e-09f},
+  {-0.00567574427f, 0.000257439737f, -1.16642786e-05f, 5.2797094e-07f, -2.41695641e-08f, 1.09180243e-09f},
+  {-0.00480400585f, 0.000184487173f, -7.0793385e-06f, 2.71458731e-07f, -1.04937303e-08f, 4.01792682e-10f},
+  {-0.00416426407f, 0.000138649179f, -4.61364516e-06f, 1.53437185e-07f, -5.13402654e-09f, 1.70552933e-10f},
+};
+/* F1(x) = (pi x/2)(J1^2 + Y1^2) - 1 on [2,32) */
+static const float gf__F1_tab[16][7] = {
+  {0.0654413328f, -0.0528084151f, 0.0316343941f, -0.0167753864f, 0.00834402256f, -0.00409256341f, 0.00191314542f},
+  {0.0452688523f, -0.0305582359f, 0.0153091857f, -0.00677808421f, 0.00280757877f, -0.00113509037f, 0.000439640076f},
+  {0.0331159644f, -0.0192118399f, 0.00827625021f, -0.00314906263f, 0.00111949909f, -0.000386128231f, 0.000127946609f},
+  {0.0252452027f, -0.0128370505f, 0.00485114986f, -0.00161919568f, 0.000504635158f, -0.000152018765f, 4.40734948e-05f},
+  {0.0177934002f, -0.00762979267f, 0.00243462203f, -0.000686315645f, 0.000180646675f, -4.6708843e-05f, 1.14110626e-05f},
+  {0.0120559037f, -0.00427271333f, 0.00112861174f, -0.00026361199f, 5.74974583e-05f, -1.22164201e-05f, 2.47209391e-06f},
+  {0.00869569089f, -0.00262458157f, 0.000591129356f, -0.00011782931f, 2.19409467e-05f, -3.96130054e-06f, 6.84507654e-07f},
+  {0.00656301249f, -0.00172423117f, 0.000338346086f, -5.88008043e-05f, 9.55048108e-06f, -1.49976302e-06f, 2.26156047e-07f},
+  {0.00457864627f, -0.00100667065f, 0.000165482459f, -2.41061625e-05f, 3.284679e-06f, -4.4076836e-07f, 5.57577877e-08f},
+  {0.00307596731f, -0.000555184088f, 7.49877727e-05f, -8.98339113e-06f, 1.00711884e-06f, -1.10248934e-07f, 1.14887451e-08f},
+  {0.0022069274f, -0.000337724079f, 3.86971806e-05f, -3.93491064e-06f, 3.74579741e-07f, -3.46490516e-08f, 3.06862757e-09f},
+  {0.00165985175f, -0.000220421512f, 2.19253343e-05f, -1.93614687e-06f, 1.60105984e-07f, -1.28260549e-08f, 9.87387394e-10f},
+  {0.00115410239f, -0.000127871215f, 1.06161679e-05f, -7.82547431e-07f, 5.40481473e-08f, -3.68501296e-09f, 2.36903552e-10f},
+  {0.000773305946f, -7.01665194e-05f, 4.77200092e-06f, -2.8827202e-07f, 1.63182818e-08f, -9.03487785e-10f, 4.76456097e-11f},
+  {0.000553969294f, -4.25545986e-05f, 2.45060664e-06f, -1.25380296e-07f, 6.01168537e-09f, -2.80436674e-10f, 1.25328602e-11f},
+  {0.000416234718f, -2.77203253e-05f, 1.38411474e-06f, -6.14090467e-08f, 2.55350208e-09f, -1.02959634e-10f, 3.99172752e-12f},
+};
+/* phi1(x) = theta1(x) - x + 3 pi/4 on [2,32) */
+static const float gf__P1_tab[16][7] = {
+  {0.155740216f, -0.0614218079f, 0.0232602246f, -0.00852021854f, 0.00303295837f, -0.00106465979f, 0.000359641417f},
+  {0.129940763f, -0.0433083326f, 0.0139843477f, -0.0043979492f, 0.00135218084f, -0.00041126943f, 0.000121554753f},
+  {0.111306347f, -0.0320544504f, 0.00899996422f, -0.00247310731f, 0.000667084474f, -0.000178309376f, 4.65938647e-05f},
+  {0.0972567722f, -0.0246235747f, 0.00610632263f, -0.0014874083f, 0.000356701144f, -8.48662166e-05f, 1.98195048e-05f},
+  {0.0816922188f, -0.0174823329f, 0.00368267391f, -0.00076493778f, 0.000156948459f, -3.24151806e-05f, 6.51031087e-06f},
+  {0.0672580004f, -0.01191229f, 0.00208576163f, -0.000361407321f, 6.20386272e-05f, -1.06914285e-05f, 1.80530174e-06f},
+  {0.0571230575f, -0.00862072781f, 0.00128976244f, -0.000191418396f, 2.82010169e-05f, -4.16499051e-06f, 6.05616151e-07f},
+  {0.0496252701f, -0.00652022008f, 0.000850909855f, -0.000110342735f, 1.42245972e-05f, -1.83667237e-06f, 2.34253037e-07f},
+  {0.0414474644f, -0.00455777859f, 0.00049875729f, -5.43193783e-05f, 5.89061665e-06f, -6.49246772e-07f, 6.98303566e-08f},
+  {0.0339698382f, -0.00306653487f, 0.000275892118f, -2.47396765e-05f, 2.21164487e-06f, -1.99877377e-07f, 1.776273e-08f},
+  {0.0287724417f, -0.00220206776f, 0.00016811915f, -1.2804172e-05f, 9.72947873e-07f, -7.45098703e-08f, 5.63658809e-09f},
+  {0.024951864f, -0.00165710121f, 0.000109845794f, -7.26800772e-06f, 4.80040342e-07f, -3.18920996e-08f, 2.09914597e-09f},
+  {0.0208053943f, -0.00115277211f, 6.37882476e-05f, -3.52467123e-06f, 1.94536696e-07f, -1.09558087e-08f, 6.03159578e-10f},
+  {0.017030118f, -0.000772708445f, 3.50290538e-05f, -1.58647811e-06f, 7.17940836e-08f, -3.29317706e-09f, 1.4877187e-10f},
+  {0.0144137731f, -0.000553662598f, 2.12537434e-05f, -8.15337103e-07f, 3.12593045e-08f, -1.21012111e-09f, 4.63370002e-11f},
+  {0.0124939391f, -0.00041606155f, 1.38486312e-05f, -4.60723982e-07f, 1.53206017e-08f, -5.1318344e-10f, 1.70489005e-11f},
+};
+/* F0 = s A0(s), s = 1/x^2, x >= 32 */
+static const float gf__A0_asy[3] = {
+  -0.125f, 0.210931346f, -1.08171904f,
+};
+/* phi0 = B0(s)/x, s = 1/x^2, x >= 32 */
+static const float gf__B0_asy[3] = {
+  -0.125f, 0.0651033074f, -0.207207754f,
+};
+/* F1 = s A1(s), s = 1/x^2, x >= 32 */
+static const float gf__A1_asy[3] = {
+  0.375f, -0.351554573f, 1.51631868f,
+};
+/* phi1 = B1(s)/x, s = 1/x^2, x >= 32 */
+static const float gf__B1_asy[3] = {
+  0.375f, -0.164061248f, 0.367475897f,
+};
+/* J0 = P(x^2), x < 1 */
+static const float gf__J0_small[6] = {
+  1.0f, -0.25f, 0.015625f,
+  -0.000434026966f, 6.78011475e-06f, -6.6417428e-08f,
+};
+/* J1 = x P(x^2), x < 1 */
+static const float gf__J1_small[5] = {
+  0.5f, -0.0625f, 0.00260416232f,
+  -5.42412672e-05f, 6.6417573e-07f,
+};
+/* Y0 = (2/pi) ln(x) J0 + P(x^2), x < 1 */
+static const float gf__S0_small[6] = {
+  -0.0738042966f, 0.177606016f, -0.0160739683f,
+  0.000538601365f, -9.4924435e-06f, 1.01300003e-07f,
+};
+/* Y1 = (2/pi)(ln(x) J1 - 1/x) + x P(x^2), x < 1 */
+static const float gf__S1_small[5] = {
+  -0.196057096f, 0.0543486886f, -0.00295529841f,
+  7.16234135e-05f, -9.70572387e-07f,
+};
+/* I0 = P(x^2), x < 2 */
+static const float gf__I0_small[8] = {
+  1.0f, 0.25f, 0.015625f,
+  0.000434027781f, 6.78167771e-06f, 6.78202881e-08f,
+  4.69935313e-10f, 2.55746856e-12f,
+};
+/* I1 = x P(x^2), x < 2 */
+static const float gf__I1_small[7] = {
+  0.5f, 0.0625f, 0.00260416674f,
+  5.42534253e-05f, 6.78201332e-07f, 5.63937785e-09f,
+  3.5804984e-11f,
+};
+/* R0(x) = sqrt(x) e^-x I0(x) on [2,64): {c0_hi, c0_lo, c1, ...} */
+static const float gf__R0_tab[20][8] = {
+  {0.431147903f, 5.14212317e-09f, -0.0185123347f, 0.00786670856f, -0.00193838181f, -0.000182372532f, 0.000513005827f, -0.000331533258f},
+  {0.423616201f, -3.30612093e-09f, -0.0120825795f, 0.00508065941f, -0.00162320829f, 0.000310452946f, 3.06572219e-05f, -5.76938473e-05f},
+  {0.418661743f, 1.35943132e-08f, -0.00806334894f, 0.00310877245f, -0.00102440268f, 0.000261745852f, -4.01613324e-05f, -3.64442099e-06f},
+  {0.41529429f, 4.35643654e-09f, -0.00560489763f, 0.00191339303f, -0.000602721993f, 0.000162845303f, -3.45907429e-05f, 4.487144e-06f},
+  {0.411956757f, -2.89721858e-10f, -0.00352535699f, 0.000982413418f, -0.000270932389f, 7.00656747e-05f, -1.62960205e-05f, 3.10770338e-06f},
+  {0.409199506f, 1.73517012e-09f, -0.00215790374f, 0.000466996484f, -0.000103390747f, 2.28877707e-05f, -4.96470057e-06f, 9.81346602e-07f},
+  {0.407424033f, -1.0934313e-08f, -0.00146220159f, 0.000256804953f, -4.61281888e-05f, 8.45148315e-06f, -1.5787698e-06f, 2.85186076e-07f},
+  {0.406179637f, -7.87437937e-09f, -0.00105955976f, 0.000156938375f, -2.36069427e-05f, 3.6176632e-06f, -5.70297573e-07f, 8.97019845e-08f},
+  {0.404878587f, -1.27855166e-08f, -0.000710368156f, 8.55552644e-05f, -1.03866832e-05f, 1.27472197e-06f, -1.63154454e-07f, 2.06092139e-08f},
+  {0.403733283f, 1.01941167e-08f, -0.000461742311f, 4.46624326e-05f, -4.33801642e-06f, 4.23539404e-07f, -4.23482902e-08f, 4.19541424e-09f},
+  {0.402959406f, 1.05357891e-08f, -0.000324286753f, 2.62398407e-05f, -2.12873238e-06f, 1.73221025e-07f, -1.43137324e-08f, 1.17374377e-09f},
+  {0.402401149f, 5.70712544e-09f, -0.000240274807f, 1.67186117e-05f, -1.16538945e-06f, 8.13994703e-08f, -5.74793724e-09f, 4.03409445e-10f},
+  {0.401804775f, 6.39638476e-09f, -0.000164478392f, 9.4610723e-06f, -5.44760496e-07f, 3.14110267e-08f, -1.85715976e-09f, 1.07395461e-10f},
+  {0.401269913f, -3.92669408e-09f, -0.000108714914f, 5.08114817e-06f, -2.37639668e-07f, 1.1123416e-08f, -5.29239097e-10f, 2.48148672e-11f},
+  {0.400903523f, 1.30136666e-08f, -7.71693885e-05f, 3.03781576e-06f, -1.19640418e-07f, 4.71448525e-09f, -1.87925939e-10f, 7.41366257e-12f},
+  {0.400636852f, -3.00369685e-09f, -5.76027523e-05f, 1.95874532e-06f, -6.66286226e-08f, 2.26732877e-09f, -7.78178563e-11f, 2.65021598e-12f},
+  {0.400349796f, -6.36857955e-10f, -3.973606e-05f, 1.12206601e-06f, -3.1687911e-08f, 8.95242269e-10f, -2.58778918e-11f, 7.31490877e-13f},
+  {0.400090486f, -2.16164042e-09f, -2.64412847e-05f, 6.08993901e-07f, -1.40276128e-08f, 3.23185922e-10f, -7.55965082e-12f, 1.74228104e-13f},
+  {0.399911851f, 1.35077682e-08f, -1.88537033e-05f, 3.66652756e-07f, -7.13094472e-09f, 1.38708239e-10f, -2.72731729e-12f, 5.30631447e-14f},
+  {0.399781346f, -5.47839374e-09f, -1.41188948e-05f, 2.37598144e-07f, -3.9986463e-09f, 6.73018447e-11f, -1.14192564e-12f, 1.92232433e-14f},
+};
+/* R0 = Q0(1/x), x >= 64: {c0_hi, c0_lo, c1, ...} */
+static const float gf__Q0_asy[5] = {
+  0.398942292f, -1.13573986e-08f, 0.0498678312f,
+  0.0280361548f, 0.0306814164f,
+};
+/* R1(x) = sqrt(x) e^-x I1(x) on [2,64): {c0_hi, c0_lo, c1, ...} */
+static const float gf__R1_tab[20][8] = {
+  {0.316824913f, 1.09864828e-08f, 0.0439174436f, -0.0204489324f, 0.00776345842f, -0.00229826872f, 0.000477256166f, -3.43553074e-05f},
+  {0.334512502f, -1.17627312e-08f, 0.0282832552f, -0.0116958581f, 0.00424352987f, -0.00129174837f, 0.000316958874f, -5.64020665e-05f},
+  {0.346188903f, 3.58484709e-09f, 0.0192130189f, -0.00692228833f, 0.00232103677f, -0.000689638371f, 0.000176006884f, -3.67464781e-05f},
+  {0.354316831f, -7.06146608e-09f, 0.0137352273f, -0.00428677863f, 0.00130020652f, -0.000365772896f, 9.24217384e-05f, -2.01639014e-05f},
+  {0.362658441f, -1.34160745e-08f, 0.00900295097f, -0.00228705211f, 0.000585248054f, -0.000146234306f, 3.50870432e-05f, -7.53936229e-06f},
+  {0.369841635f, 1.3788922e-08f, 0.00573589141f, -0.00115107698f, 0.000235331463f, -4.8578011e-05f, 1.00861325e-05f, -1.98511293e-06f},
+  {0.374621511f, 4.17509305e-10f, 0.00398547156f, -0.000660428545f, 0.000111041722f, -1.89640305e-05f, 3.31496904e-06f, -5.70443945e-07f},
+  {0.378041416f, 1.07457971e-08f, 0.00293543981f, -0.000415163697f, 5.92729302e-05f, -8.56559927e-06f, 1.26656334e-06f, -1.87457147e-07f},
+  {0.381674945f, 6.45321174e-09f, 0.00199945853f, -0.000232444363f, 2.71536082e-05f, -3.19337255e-06f, 3.88608726e-07f, -4.65842902e-08f},
+  {0.384920031f, 7.02703895e-09f, 0.00131689035f, -0.00012395627f, 1.16980391e-05f, -1.10758845e-06f, 1.07002556e-07f, -1.02239923e-08f},
+  {0.387136698f, -6.71456002e-09f, 0.000932853145f, -7.38220042e-05f, 5.8515634e-06f, -4.64733546e-07f, 3.74093645e-08f, -2.98564751e-09f},
+  {0.388747513f, -4.95498131e-09f, 0.000695396389f, -4.74838489e-05f, 3.24605548e-06f, -2.22194856e-07f, 1.5358248e-08f, -1.05454145e-09f},
+  {0.390479058f, 1.09410003e-09f, 0.000479081849f, -2.71383942e-05f, 1.53821759e-06f, -8.72703083e-08f, 5.07039433e-09f, -2.88209928e-10f},
+  {0.392041415f, 8.25723223e-09f, 0.00031845324f, -1.47021119e-05f, 6.79029313e-07f, -3.13791517e-08f, 1.472934e-09f, -6.81426165e-11f},
+  {0.393116683f, 4.43045683e-10f, 0.000226916556f, -8.84147266e-06f, 3.44594213e-07f, -1.34354368e-08f, 5.29668642e-10f, -2.06665362e-11f},
+  {0.393901974f, -8.74400108e-09f, 0.000169850813f, -5.72499266e-06f, 1.93008177e-07f, -6.50863852e-09f, 2.21304586e-10f, -7.46676245e-12f},
+  {0.394749641f, 3.89039645e-09f, 0.000117515934f, -3.29436989e-06f, 9.23537584e-08f, -2.5898157e-09f, 7.42735387e-11f, -2.08353408e-12f},
+  {0.395517558f, 1.73913106e-09f, 7.84063304e-05f, -1.7952309e-06f, 4.11061407e-08f, -9.41381861e-10f, 2.18826745e-11f, -5.0125198e-13f},
+  {0.396047711f, -7.26296401e-09f, 5.60090884e-05f, -1.08383335e-06f, 2.09741273e-08f, -4.05929818e-10f, 7.94019798e-12f, -1.53696907e-13f},
+  {0.396435708f, 2.96678415e-09f, 4.19991447e-05f, -7.03758758e-07f, 1.17929515e-08f, -1.97629829e-10f, 3.33838209e-12f, -5.59519099e-14f},
+};
+/* R1 = Q1(1/x), x >= 64: {c0_hi, c0_lo, c1, ...} */
+static const float gf__Q1_asy[5] = {
+  0.398942292f, -1.13066818e-08f, -0.149603412f,
+  -0.0467324927f, -0.0427827165f,
+};
+/* sin z = z + z^3 KS(z^2), |z| <= pi/4 + 1/32 */
+static const float gf__sin_k[5] = {
+  -0.166666672f, 0.00833333377f, -0.000198412657f,
+  2.75557682e-06f, -2.47857361e-08f,
+};
+/* cos z = 1 - z^2/2 + z^4 KC(z^2), |z| <= pi/4 + 1/32 */
+static const float gf__cos_k[3] = {
+  0.0416666642f, -0.00138882047f, 2.45274732e-05f,
+};
+/* Gauss-Legendre order 4: nodes x > 0 */
+static const float gf__gl4_x[2] = {
+  0.861136317f, 0.339981049f,
+};
+/* Gauss-Legendre order 4: weights */
+static const float gf__gl4_w[2] = {
+  0.347854853f, 0.652145147f,
+};
+/* Gauss-Legendre order 8: nodes x > 0 */
+static const float gf__gl8_x[4] = {
+  0.960289836f, 0.796666503f, 0.525532424f,
+  0.183434635f,
+};
+/* Gauss-Legendre order 8: weights */
+static const float gf__gl8_w[4] = {
+  0.101228535f, 0.22238104f, 0.313706636f,
+  0.362683773f,
+};
+/* Gauss-Legendre order 16: nodes x > 0 */
+static const float gf__gl16_x[8] = {
+  0.989400923f, 0.944575012f, 0.865631223f,
+  0.755404413f, 0.617876232f, 0.458016783f,
+  0.281603545f, 0.0950125083f,
+};
+/* Gauss-Legendre order 16: weights */
+static const float gf__gl16_w[8] = {
+  0.0271524601f, 0.0622535236f, 0.0951585099f,
+  0.124628969f, 0.149595991f, 0.169156522f,
+  0.182603419f, 0.189450607f,
+};
+/* Gauss-Legendre order 32: nodes x > 0 */
+static const float gf__gl32_x[16] = {
+  0.997263849f, 0.985611498f, 0.96476227f,
+  0.934906065f, 0.896321177f, 0.849367619f,
+  0.794483781f, 0.732182145f, 0.663044274f,
+  0.587715745f, 0.506899893f, 0.421351284f,
+  0.331868589f, 0.239287362f, 0.144471958f,
+  0.0483076647f,
+};
+/* Gauss-Legendre order 32: weights */
+static const float gf__gl32_w[16] = {
+  0.0070186099f, 0.0162743945f, 0.0253920648f,
+  0.0342738628f, 0.0428358987f, 0.0509980582f,
+  0.058684092f, 0.0658222213f, 0.0723457932f,
+  0.0781938955f, 0.0833119228f, 0.0876520947f,
+  0.0911738798f, 0.0938443989f, 0.0956387222f,
+  0.096540086f,
+};
+#else /* ---- binary64 tables ---- */
 /* pi/4 = GF__PIO4_1 + GF__PIO4_2 + GF__PIO4_3; the first two have at most
    30 significant bits, so k * part is exact for integers |k| < 2^23. */
 #define GF__PIO4_1 0.7853981629014015
@@ -663,7 +1030,14 @@ static const double gf__gl32_w[16] = {
   0.09117387869576389, 0.09384439908080457, 0.09563872007927486,
   0.0965400885147278,
 };
+#endif /* GF__FLOAT */
 /* END GENERATED COEFFICIENTS */
+
+/* pi and friends, rounded to the build's precision */
+#define GF__SQRT_PI GF__K(1.7724538509055159)
+#define GF__PI GF__K(3.141592653589793)
+#define GF__PIO4 GF__K(0.7853981633974483)
+#define GF__HALF_PI GF__K(1.5707963267948966)
 
 /* ------------------------------------------------------------------------ */
 /* Status codes                                                              */
@@ -686,7 +1060,7 @@ GFDEF const char *gf_strerror(int status)
 /* Private arithmetic helpers                                                */
 /* ------------------------------------------------------------------------ */
 
-#define GF__NAN (0.0 * HUGE_VAL)   /* computed, so no FP_NAN/NAN macro is needed */
+#define GF__NAN (GF__K(0.0) * GF__HUGE)   /* computed, so no FP_NAN/NAN macro is needed */
 #define GF__LEN(a) ((int)(sizeof(a) / sizeof((a)[0])))
 
 /* Polynomials c[0] + c[1] v + ... + c[n-1] v^(n-1) by Estrin's scheme
@@ -695,28 +1069,28 @@ GFDEF const char *gf_strerror(int status)
  * rule (4 multiply-add levels for 16 terms instead of 15), which is what
  * limits the speed here; its rounding error is of the same order as
  * Horner's for these well-conditioned polynomials (terms decrease fast). */
-#define GF__C(i) ((i) < n ? c[i] : 0.0)
-static inline double gf__poly8(const double *c, int n, double v)
+#define GF__C(i) ((i) < n ? c[i] : GF__K(0.0))
+static inline gf_real gf__poly8(const gf_real *c, int n, gf_real v)
 {
-    double v2 = v * v, v4 = v2 * v2;
-    double a0 = GF__C(0) + GF__C(1) * v, a1 = GF__C(2) + GF__C(3) * v;
-    double a2 = GF__C(4) + GF__C(5) * v, a3 = GF__C(6) + GF__C(7) * v;
+    gf_real v2 = v * v, v4 = v2 * v2;
+    gf_real a0 = GF__C(0) + GF__C(1) * v, a1 = GF__C(2) + GF__C(3) * v;
+    gf_real a2 = GF__C(4) + GF__C(5) * v, a3 = GF__C(6) + GF__C(7) * v;
     return (a0 + a1 * v2) + (a2 + a3 * v2) * v4;
 }
 
-static inline double gf__poly16(const double *c, int n, double v)
+static inline gf_real gf__poly16(const gf_real *c, int n, gf_real v)
 {
-    double v2 = v * v, v4 = v2 * v2, v8 = v4 * v4;
-    double a0 = GF__C(0) + GF__C(1) * v, a1 = GF__C(2) + GF__C(3) * v;
-    double a2 = GF__C(4) + GF__C(5) * v, a3 = GF__C(6) + GF__C(7) * v;
-    double a4 = GF__C(8) + GF__C(9) * v, a5 = GF__C(10) + GF__C(11) * v;
-    double a6 = GF__C(12) + GF__C(13) * v, a7 = GF__C(14) + GF__C(15) * v;
-    double b0 = a0 + a1 * v2, b1 = a2 + a3 * v2, b2 = a4 + a5 * v2, b3 = a6 + a7 * v2;
+    gf_real v2 = v * v, v4 = v2 * v2, v8 = v4 * v4;
+    gf_real a0 = GF__C(0) + GF__C(1) * v, a1 = GF__C(2) + GF__C(3) * v;
+    gf_real a2 = GF__C(4) + GF__C(5) * v, a3 = GF__C(6) + GF__C(7) * v;
+    gf_real a4 = GF__C(8) + GF__C(9) * v, a5 = GF__C(10) + GF__C(11) * v;
+    gf_real a6 = GF__C(12) + GF__C(13) * v, a7 = GF__C(14) + GF__C(15) * v;
+    gf_real b0 = a0 + a1 * v2, b1 = a2 + a3 * v2, b2 = a4 + a5 * v2, b3 = a6 + a7 * v2;
     return (b0 + b1 * v4) + (b2 + b3 * v4) * v8;
 }
 #undef GF__C
 
-static inline double gf__poly(const double *c, int n, double v)
+static inline gf_real gf__poly(const gf_real *c, int n, gf_real v)
 {
     return n <= 8 ? gf__poly8(c, n, v) : gf__poly16(c, n, v);
 }
@@ -725,28 +1099,28 @@ static inline double gf__poly(const double *c, int n, double v)
  * approximations): the two lowest orders by Horner, so that the rounding of
  * the result is the last operation, and the tail by Estrin.  Error about
  * 0.5 ulp + 2 ulp * |v^2 tail| / |result|. */
-static inline double gf__poly_acc(const double *c, int n, double v)
+static inline gf_real gf__poly_acc(const gf_real *c, int n, gf_real v)
 {
     return c[0] + v * (c[1] + v * gf__poly(c + 2, n - 2, v));
 }
 
 /* Tables with the constant term split as {c0_hi, c0_lo, c1, c2, ...}:
  * c0_hi + (c0_lo + v (c1 + c2 v + ...)), one final rounding. */
-static inline double gf__poly_split(const double *c, int n, double v)
+static inline gf_real gf__poly_split(const gf_real *c, int n, gf_real v)
 {
     return c[0] + (c[1] + v * gf__poly(c + 2, n - 2, v));
 }
 
-static inline uint64_t gf__bits(double x)
+static inline gf__ubits gf__bits(gf_real x)
 {
-    uint64_t b;
+    gf__ubits b;
     memcpy(&b, &x, sizeof b);
     return b;
 }
 
-static inline double gf__from_bits(uint64_t b)
+static inline gf_real gf__from_bits(gf__ubits b)
 {
-    double x;
+    gf_real x;
     memcpy(&x, &b, sizeof x);
     return x;
 }
@@ -755,12 +1129,12 @@ static inline double gf__from_bits(uint64_t b)
    x in [2^e (1 + s/4), 2^e (1 + (s+1)/4)), index 4 (e - e0) + s, and the
    mid-point 2^e (1 + (2s+1)/8) is x with its mantissa cut after 2 bits and
    the third bit set.  v = x - mid is exact (Sterbenz). */
-static inline int gf__piece(double x, int e0, double *v)
+static inline int gf__piece(gf_real x, int e0, gf_real *v)
 {
-    uint64_t b = gf__bits(x);
-    int e = (int)(b >> 52) - 1023;
-    int s = (int)((b >> 50) & 3u);
-    double mid = gf__from_bits((b & ~(((uint64_t)1 << 50) - 1u)) | ((uint64_t)1 << 49));
+    gf__ubits b = gf__bits(x), one = 1;
+    int e = (int)(b >> GF__MANT_BITS) - GF__EXP_BIAS;
+    int s = (int)((b >> (GF__MANT_BITS - 2)) & 3u);
+    gf_real mid = gf__from_bits((b & ~((one << (GF__MANT_BITS - 2)) - 1u)) | (one << (GF__MANT_BITS - 3)));
     *v = x - mid;
     return 4 * (e - e0) + s;
 }
@@ -771,38 +1145,38 @@ static inline int gf__piece(double x, int e0, double *v)
  * hardware FMA it is fma(a, b, -p), otherwise Dekker's product with
  * Veltkamp's 27-bit split (valid for |a|, |b| < 2^995).  Both give the same
  * exact e, so results do not depend on which one is compiled. */
-static inline void gf__two_sum(double a, double b, double *s, double *e)
+static inline void gf__two_sum(gf_real a, gf_real b, gf_real *s, gf_real *e)
 {
-    double t = a + b, bb = t - a;
+    gf_real t = a + b, bb = t - a;
     *s = t;
     *e = (a - (t - bb)) + (b - bb);
 }
 
-static inline void gf__fast_two_sum(double a, double b, double *s, double *e)
+static inline void gf__fast_two_sum(gf_real a, gf_real b, gf_real *s, gf_real *e)
 {
-    double t = a + b;
+    gf_real t = a + b;
     *s = t;
     *e = b - (t - a);
 }
 
-static inline void gf__two_prod(double a, double b, double *p, double *e)
+static inline void gf__two_prod(gf_real a, gf_real b, gf_real *p, gf_real *e)
 {
-#if defined(FP_FAST_FMA) || defined(__FMA__)
+#if GF__HAVE_FMA
     *p = a * b;
-    *e = fma(a, b, -*p);
+    *e = GF__FMA(a, b, -*p);
 #else
-    const double split = 134217729.0; /* 2^27 + 1 */
-    double t = split * a, ah = t - (t - a), al = a - ah;
-    double u = split * b, bh = u - (u - b), bl = b - bh;
+    const gf_real split = GF__SPLIT; /* 2^27 + 1 (2^12 + 1 for float) */
+    gf_real t = split * a, ah = t - (t - a), al = a - ah;
+    gf_real u = split * b, bh = u - (u - b), bl = b - bh;
     *p = a * b;
     *e = ((ah * bh - *p) + ah * bl + al * bh) + al * bl;
 #endif
 }
 
 /* (ah + al)(bh + bl) rounded once: error 0.5 ulp + |al bl| + 2^-104. */
-static inline double gf__mul_dd(double ah, double al, double bh, double bl)
+static inline gf_real gf__mul_dd(gf_real ah, gf_real al, gf_real bh, gf_real bl)
 {
-    double p, e;
+    gf_real p, e;
     gf__two_prod(ah, bh, &p, &e);
     return p + (e + (ah * bl + al * bh));
 }
@@ -812,15 +1186,15 @@ static inline double gf__mul_dd(double ah, double al, double bh, double bl)
  * cos z = 1 - z^2/2 + z^4 KC(z^2) from tools/gen_coeffs.py (relative error
  * < 6e-17 of the small terms); zl enters to first order.  The leading term
  * is added error-free, so hi + lo is within 2^-56 relative of sin/cos. */
-static inline void gf__sincos_dd(double zh, double zl, double *sh, double *sl, double *ch,
-                                 double *cl)
+static inline void gf__sincos_dd(gf_real zh, gf_real zl, gf_real *sh, gf_real *sl, gf_real *ch,
+                                 gf_real *cl)
 {
-    double w = zh * zh, hz = 0.5 * w, r = 1.0 - hz;
-    double ps = gf__poly(gf__sin_k, GF__LEN(gf__sin_k), w);
-    double pc = gf__poly(gf__cos_k, GF__LEN(gf__cos_k), w);
+    gf_real w = zh * zh, hz = GF__K(0.5) * w, r = GF__K(1.0) - hz;
+    gf_real ps = gf__poly(gf__sin_k, GF__LEN(gf__sin_k), w);
+    gf_real pc = gf__poly(gf__cos_k, GF__LEN(gf__cos_k), w);
     gf__fast_two_sum(zh, zh * w * ps + zl * r, sh, sl);
     /* 1 - hz drops the bits of hz below ulp(1): (1 - r) - hz recovers them */
-    gf__fast_two_sum(r, ((1.0 - r) - hz) + (w * w * pc - zh * zl), ch, cl);
+    gf__fast_two_sum(r, ((GF__K(1.0) - r) - hz) + (w * w * pc - zh * zl), ch, cl);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -844,19 +1218,20 @@ static inline void gf__sincos_dd(double zh, double zl, double *sh, double *sl, d
  * Error bound: 0.5 ulp (final rounding) + ~0.4 ulp (dF, dphi, the kernels),
  * so <= 1 ulp where |f| ~ M; near a zero the absolute error is
  * <= M (|dphi| + 2^-60) ~ 3e-17 M, far below the 4e-16 env required.
- * For x >= 2^22 (k would reach 2^23) the phase uses libm's sin and cos of x
- * and plain products: ~2 ulp absolute, outside the verified range. */
+ * For x >= 2^22 (k would reach 2^23; 12288 in the float build, k < 2^14)
+ * the phase uses libm's sin and cos of x and plain products: up to ~6 ulp
+ * (5.5 measured) and 7e-16 env near zeros, outside the verified range. */
 
 /* F_n(x), phi_n(x) for x >= 2, and a cheap estimate of phi (within 0.01:
    the piece's value at its mid-point, or the leading asymptotic term) that
    lets the argument reduction start before the polynomials finish. */
-static inline void gf__modphase(int n, double x, double *F, double *phi, double *phi_est)
+static inline void gf__modphase(int n, gf_real x, gf_real *F, gf_real *phi, gf_real *phi_est)
 {
-    if (x < 32.0) {
-        double v;
+    if (x < GF__K(32.0)) {
+        gf_real v;
         int i = gf__piece(x, 1, &v);
-        const double *f = n == 0 ? gf__F0_tab[i] : gf__F1_tab[i];
-        const double *p = n == 0 ? gf__P0_tab[i] : gf__P1_tab[i];
+        const gf_real *f = n == 0 ? gf__F0_tab[i] : gf__F1_tab[i];
+        const gf_real *p = n == 0 ? gf__P0_tab[i] : gf__P1_tab[i];
         *phi_est = p[0];
         if (n == 0) {
             *F = gf__poly(f, GF__LEN(gf__F0_tab[0]), v);
@@ -866,8 +1241,8 @@ static inline void gf__modphase(int n, double x, double *F, double *phi, double 
             *phi = gf__poly(p, GF__LEN(gf__P1_tab[0]), v);
         }
     } else {
-        double t = 1.0 / x, s = t * t;
-        const double *b = n == 0 ? gf__B0_asy : gf__B1_asy;
+        gf_real t = GF__K(1.0) / x, s = t * t;
+        const gf_real *b = n == 0 ? gf__B0_asy : gf__B1_asy;
         *phi_est = t * b[0];
         if (n == 0) {
             *F = s * gf__poly(gf__A0_asy, GF__LEN(gf__A0_asy), s);
@@ -883,17 +1258,17 @@ static inline void gf__modphase(int n, double x, double *F, double *phi, double 
  * 2 <= x < 2^22, as double-doubles {hi, lo}.  The quadrant comes from
  * phi_est (|phi - phi_est| < 0.01), so |z| < pi/4 + 0.01, inside the
  * kernels' interval. */
-static inline void gf__phase_cs(double x, double phi, double phi_est, int sigma, double c[2],
-                                double s[2])
+static inline void gf__phase_cs(gf_real x, gf_real phi, gf_real phi_est, int sigma, gf_real c[2],
+                                gf_real s[2])
 {
-    static const double sign_c[4] = {1.0, -1.0, -1.0, 1.0};
-    static const double sign_s[4] = {1.0, 1.0, -1.0, -1.0};
+    static const gf_real sign_c[4] = {GF__K(1.0), -GF__K(1.0), -GF__K(1.0), GF__K(1.0)};
+    static const gf_real sign_s[4] = {GF__K(1.0), GF__K(1.0), -GF__K(1.0), -GF__K(1.0)};
     /* nearest integer q to theta / (pi/2); k = 2q + sigma; z = x - k pi/4 + phi */
-    double t = (x + phi_est) * GF__TWO_OVER_PI - 0.5 * (double)sigma;
-    long q = (long)(t + 8.5) - 8; /* t > -8: rounds to nearest without floor() */
-    double k = (double)(2 * q + sigma);
-    double r1 = x - k * GF__PIO4_1; /* exact: k P1 is exact and Sterbenz applies */
-    double r, e, zh, zl, e2, sc[2][2];
+    gf_real t = (x + phi_est) * GF__TWO_OVER_PI - GF__K(0.5) * (gf_real)sigma;
+    long q = (long)(t + GF__K(8.5)) - 8; /* t > -8: rounds to nearest without floor() */
+    gf_real k = (gf_real)(2 * q + sigma);
+    gf_real r1 = x - k * GF__PIO4_1; /* exact: k P1 is exact and Sterbenz applies */
+    gf_real r, e, zh, zl, e2, sc[2][2];
     int odd = (int)(q & 1), quad = (int)(q & 3);
     gf__two_sum(r1, -k * GF__PIO4_2, &r, &e); /* k P2 exact */
     e -= k * GF__PIO4_3;
@@ -909,36 +1284,36 @@ static inline void gf__phase_cs(double x, double phi, double phi_est, int sigma,
 }
 
 /* M_n(x) = sqrt(2 (1 + F) / (pi x)) as a double-double, 1 <= x < 2^22. */
-static inline void gf__modulus_dd(double x, double F, double *mh, double *ml)
+static inline void gf__modulus_dd(gf_real x, gf_real F, gf_real *mh, gf_real *ml)
 {
-    double y = GF__TWO_OVER_PI / x, p, pe, yl, yh, ye, m, m2, m2e;
+    gf_real y = GF__TWO_OVER_PI / x, p, pe, yl, yh, ye, m, m2, m2e;
     gf__two_prod(y, x, &p, &pe);
     yl = (((GF__TWO_OVER_PI - p) - pe) + GF__TWO_OVER_PI_LO) / x; /* y + yl = 2/(pi x) */
     gf__two_sum(y, y * F, &yh, &ye);                               /* times (1 + F) */
-    ye += yl * (1.0 + F);
-    m = sqrt(yh);
+    ye += yl * (GF__K(1.0) + F);
+    m = GF__SQRT(yh);
     gf__two_prod(m, m, &m2, &m2e);
     *mh = m;
-    *ml = (((yh - m2) - m2e) + ye) / (2.0 * m); /* Newton: sqrt(a) ~ m + (a - m^2)/2m */
+    *ml = (((yh - m2) - m2e) + ye) / (GF__K(2.0) * m); /* Newton: sqrt(a) ~ m + (a - m^2)/2m */
 }
 
 /* J_n and Y_n (n = 0, 1) for x >= 2 (either pointer may be NULL). */
-static void gf__jy_large(int n, double x, double *jn, double *yn)
+static void gf__jy_large(int n, gf_real x, gf_real *jn, gf_real *yn)
 {
-    double F, phi, phi_est;
+    gf_real F, phi, phi_est;
     gf__modphase(n, x, &F, &phi, &phi_est);
-    if (x < 4194304.0) {
-        double c[2], s[2], mh, ml;
+    if (x < GF__RED_MAX) {
+        gf_real c[2], s[2], mh, ml;
         gf__phase_cs(x, phi, phi_est, 2 * n + 1, c, s);
         gf__modulus_dd(x, F, &mh, &ml);
         if (jn) *jn = gf__mul_dd(mh, ml, c[0], c[1]);
         if (yn) *yn = gf__mul_dd(mh, ml, s[0], s[1]);
     } else {
         /* theta = x + a, a = phi - sigma pi/4 */
-        double a = phi - (double)(2 * n + 1) * (GF__PIO4_1 + GF__PIO4_2);
-        double ca = cos(a), sa = sin(a), cx = cos(x), sx = sin(x);
-        double m = x < 1e300 ? sqrt(((1.0 + F) * GF__TWO_OVER_PI) / x)
-                             : sqrt((1.0 + F) * GF__TWO_OVER_PI) / sqrt(x);
+        gf_real a = phi - (gf_real)(2 * n + 1) * GF__PIO4;
+        gf_real ca = GF__COS(a), sa = GF__SIN(a), cx = GF__COS(x), sx = GF__SIN(x);
+        gf_real m = x < GF__BIG ? GF__SQRT(((GF__K(1.0) + F) * GF__TWO_OVER_PI) / x)
+                             : GF__SQRT((GF__K(1.0) + F) * GF__TWO_OVER_PI) / GF__SQRT(x);
         if (jn) *jn = m * (cx * ca - sx * sa);
         if (yn) *yn = m * (sx * ca + cx * sa);
     }
@@ -956,39 +1331,39 @@ static void gf__jy_large(int n, double x, double *jn, double *yn)
  * 1 <= x < 2: four direct pieces per function (none has a zero there),
  * relative fit error < 4e-18, constant term split in two doubles so that
  * the final addition is the only large rounding: <= 1 ulp. */
-static inline double gf__j0_small(double x)
+static inline gf_real gf__j0_small(gf_real x)
 {
     return gf__poly_acc(gf__J0_small, GF__LEN(gf__J0_small), x * x);
 }
 
-static inline double gf__j1_small(double x)
+static inline gf_real gf__j1_small(gf_real x)
 {
     return x * gf__poly_acc(gf__J1_small, GF__LEN(gf__J1_small), x * x);
 }
 
-static inline double gf__y0_small(double x, double j0)
+static inline gf_real gf__y0_small(gf_real x, gf_real j0)
 {
     /* (2/pi) ln(x) j0 as an unevaluated sum, so that the only rounding of
        the log term is the final addition (with 2/pi as a double-double) */
-    double lx = log(x), p, pe, q, qe;
+    gf_real lx = GF__LOG(x), p, pe, q, qe;
     gf__two_prod(GF__TWO_OVER_PI, lx, &p, &pe);
     pe += GF__TWO_OVER_PI_LO * lx;
     gf__two_prod(p, j0, &q, &qe);
     return q + ((qe + pe * j0) + gf__poly_acc(gf__S0_small, GF__LEN(gf__S0_small), x * x));
 }
 
-static inline double gf__y1_small(double x, double j1)
+static inline gf_real gf__y1_small(gf_real x, gf_real j1)
 {
-    if (x == 0.0) return -HUGE_VAL; /* avoid 0 * log(0) */
-    return (GF__TWO_OVER_PI * (log(x) * j1) +
+    if (x == GF__K(0.0)) return -GF__HUGE; /* avoid 0 * log(0) */
+    return (GF__TWO_OVER_PI * (GF__LOG(x) * j1) +
             x * gf__poly_acc(gf__S1_small, GF__LEN(gf__S1_small), x * x)) -
            GF__TWO_OVER_PI / x;
 }
 
 /* J0, J1, Y0, Y1 (which = 0..3) for 1 <= x < 2 */
-static inline double gf__jy_mid(int which, double x)
+static inline gf_real gf__jy_mid(int which, gf_real x)
 {
-    double v;
+    gf_real v;
     int i = gf__piece(x, 0, &v);
     switch (which) {
     case 0: return gf__poly_split(gf__J0_mid[i], GF__LEN(gf__J0_mid[0]), v);
@@ -998,73 +1373,72 @@ static inline double gf__jy_mid(int which, double x)
     }
 }
 
-#define GF__DBL_MAX 1.7976931348623157e308
 
 /* J0: even.  Special cases: NaN -> NaN, +-inf -> 0. */
-GFDEF double gf_bessel_j0(double x)
+GFDEF gf_real gf_bessel_j0(gf_real x)
 {
-    double ax = fabs(x), r;
-    if (ax < 1.0) return gf__j0_small(ax);
-    if (ax < 2.0) return gf__jy_mid(0, ax);
-    if (!(ax <= GF__DBL_MAX)) return ax == ax ? 0.0 : x + x; /* inf, NaN */
+    gf_real ax = GF__FABS(x), r;
+    if (ax < GF__K(1.0)) return gf__j0_small(ax);
+    if (ax < GF__K(2.0)) return gf__jy_mid(0, ax);
+    if (!(ax <= GF__RMAX)) return ax == ax ? GF__K(0.0) : x + x; /* inf, NaN */
     gf__jy_large(0, ax, &r, 0);
     return r;
 }
 
 /* J1: odd.  Special cases: NaN -> NaN, +-inf -> 0. */
-GFDEF double gf_bessel_j1(double x)
+GFDEF gf_real gf_bessel_j1(gf_real x)
 {
-    double ax = fabs(x), r;
-    if (ax < 1.0) return gf__j1_small(x);
-    if (ax < 2.0) r = gf__jy_mid(1, ax);
-    else if (!(ax <= GF__DBL_MAX)) return ax == ax ? 0.0 : x + x;
+    gf_real ax = GF__FABS(x), r;
+    if (ax < GF__K(1.0)) return gf__j1_small(x);
+    if (ax < GF__K(2.0)) r = gf__jy_mid(1, ax);
+    else if (!(ax <= GF__RMAX)) return ax == ax ? GF__K(0.0) : x + x;
     else gf__jy_large(1, ax, &r, 0);
-    return x < 0.0 ? -r : r;
+    return x < GF__K(0.0) ? -r : r;
 }
 
 /* Y0: NaN -> NaN, x < 0 -> NaN, 0 -> -inf, +inf -> 0. */
-GFDEF double gf_bessel_y0(double x)
+GFDEF gf_real gf_bessel_y0(gf_real x)
 {
-    double r;
-    if (!(x >= 0.0)) return GF__NAN + x;
-    if (x < 1.0) return x == 0.0 ? -HUGE_VAL : gf__y0_small(x, gf__j0_small(x));
-    if (x < 2.0) return gf__jy_mid(2, x);
-    if (x > GF__DBL_MAX) return 0.0;
+    gf_real r;
+    if (!(x >= GF__K(0.0))) return GF__NAN + x;
+    if (x < GF__K(1.0)) return x == GF__K(0.0) ? -GF__HUGE : gf__y0_small(x, gf__j0_small(x));
+    if (x < GF__K(2.0)) return gf__jy_mid(2, x);
+    if (x > GF__RMAX) return GF__K(0.0);
     gf__jy_large(0, x, 0, &r);
     return r;
 }
 
 /* Y1: NaN -> NaN, x < 0 -> NaN, 0 -> -inf, +inf -> 0; -inf for
    0 < x < 2/(pi DBL_MAX) where |Y1| ~ 2/(pi x) overflows. */
-GFDEF double gf_bessel_y1(double x)
+GFDEF gf_real gf_bessel_y1(gf_real x)
 {
-    double r;
-    if (!(x >= 0.0)) return GF__NAN + x;
-    if (x < 1.0) return gf__y1_small(x, gf__j1_small(x));
-    if (x < 2.0) return gf__jy_mid(3, x);
-    if (x > GF__DBL_MAX) return 0.0;
+    gf_real r;
+    if (!(x >= GF__K(0.0))) return GF__NAN + x;
+    if (x < GF__K(1.0)) return gf__y1_small(x, gf__j1_small(x));
+    if (x < GF__K(2.0)) return gf__jy_mid(3, x);
+    if (x > GF__RMAX) return GF__K(0.0);
     gf__jy_large(1, x, 0, &r);
     return r;
 }
 
-GFDEF int gf_bessel_jy01(double x, double *j0, double *y0, double *j1, double *y1)
+GFDEF int gf_bessel_jy01(gf_real x, gf_real *j0, gf_real *y0, gf_real *j1, gf_real *y1)
 {
-    double a = GF__NAN, b = GF__NAN, c = GF__NAN, d = GF__NAN;
+    gf_real a = GF__NAN, b = GF__NAN, c = GF__NAN, d = GF__NAN;
     int st = GF_OK;
-    if (!(x >= 0.0)) {
+    if (!(x >= GF__K(0.0))) {
         st = GF_EINVAL;
-    } else if (x < 1.0) {
+    } else if (x < GF__K(1.0)) {
         a = gf__j0_small(x);
         c = gf__j1_small(x);
-        b = x == 0.0 ? -HUGE_VAL : gf__y0_small(x, a);
+        b = x == GF__K(0.0) ? -GF__HUGE : gf__y0_small(x, a);
         d = gf__y1_small(x, c);
-    } else if (x < 2.0) {
+    } else if (x < GF__K(2.0)) {
         a = gf__jy_mid(0, x);
         b = gf__jy_mid(2, x);
         c = gf__jy_mid(1, x);
         d = gf__jy_mid(3, x);
-    } else if (x > GF__DBL_MAX) {
-        a = b = c = d = 0.0;
+    } else if (x > GF__RMAX) {
+        a = b = c = d = GF__K(0.0);
     } else {
         gf__jy_large(0, x, &a, &b);
         gf__jy_large(1, x, &c, &d);
@@ -1085,29 +1459,29 @@ GFDEF int gf_bessel_jy01(double x, double *j0, double *y0, double *j1, double *y
  * absolute error (< 3e-17) moves the root by < 0.1 ulp, so the returned
  * double is within 1 ulp (the final rounding of beta_hi + correction is
  * 0.5 ulp).  At most 12 iterations; 3 to 6 in practice. */
-static double gf__bessel_zero(int n, int s)
+static gf_real gf__bessel_zero(int n, int s)
 {
-    double m, bh, bl, x, dx, F, phi, slope_c = n == 0 ? 0.125 : -0.375;
+    gf_real m, bh, bl, x, dx, F, phi, slope_c = n == 0 ? GF__K(0.125) : -GF__K(0.375);
     int it;
     if (s < 1) return GF__NAN;
-    m = (double)s + (n == 0 ? -0.25 : 0.25);
+    m = (gf_real)s + (n == 0 ? -GF__K(0.25) : GF__K(0.25));
     gf__two_prod(m, GF__PI_HI, &bh, &bl);
     bl += m * GF__PI_LO;
     x = bh;
     for (it = 0; it < 12; it++) {
-        double phi_est;
+        gf_real phi_est;
         gf__modphase(n, x, &F, &phi, &phi_est);
         /* g(x) = x + phi(x) - beta, evaluated as (x - bh) - bl + phi */
-        dx = -(((x - bh) - bl) + phi) / (1.0 + slope_c / (x * x));
+        dx = -(((x - bh) - bl) + phi) / (GF__K(1.0) + slope_c / (x * x));
         x += dx;
-        if (fabs(dx) <= 1e-17 * x) break;
+        if (GF__FABS(dx) <= GF__K(1e-17) * x) break;
     }
     (void)F;
     return x;
 }
 
-GFDEF double gf_bessel_j0_zero(int s) { return gf__bessel_zero(0, s); }
-GFDEF double gf_bessel_j1_zero(int s) { return gf__bessel_zero(1, s); }
+GFDEF gf_real gf_bessel_j0_zero(int s) { return gf__bessel_zero(0, s); }
+GFDEF gf_real gf_bessel_j1_zero(int s) { return gf__bessel_zero(1, s); }
 
 /* ------------------------------------------------------------------------ */
 /* Modified Bessel functions I0 I1                                           */
@@ -1122,51 +1496,51 @@ GFDEF double gf_bessel_j1_zero(int s) { return gf__bessel_zero(1, s); }
  * Unscaled: I = e^x R / sqrt(x), as exp(x/2)^2 past 709 so that I0 only
  *           overflows where the result does (x > 713.98). */
 /* c[0] + c[1] + v (c[2] + c[3] v + ...) as a double-double (c[0] dominates) */
-static inline void gf__poly_split_dd(const double *c, int n, double v, double *h, double *l)
+static inline void gf__poly_split_dd(const gf_real *c, int n, gf_real v, gf_real *h, gf_real *l)
 {
     gf__fast_two_sum(c[0], c[1] + v * gf__poly(c + 2, n - 2, v), h, l);
 }
 
 /* R_n(x) = sqrt(x) e^-x I_n(x), x >= 2, as a double-double. */
-static inline void gf__r_scaled(int n, double x, double *h, double *l)
+static inline void gf__r_scaled(int n, gf_real x, gf_real *h, gf_real *l)
 {
-    if (x < 64.0) {
-        double v;
+    if (x < GF__K(64.0)) {
+        gf_real v;
         int i = gf__piece(x, 1, &v);
         if (n == 0) gf__poly_split_dd(gf__R0_tab[i], GF__LEN(gf__R0_tab[0]), v, h, l);
         else gf__poly_split_dd(gf__R1_tab[i], GF__LEN(gf__R1_tab[0]), v, h, l);
     } else if (n == 0) {
-        gf__poly_split_dd(gf__Q0_asy, GF__LEN(gf__Q0_asy), 1.0 / x, h, l);
+        gf__poly_split_dd(gf__Q0_asy, GF__LEN(gf__Q0_asy), GF__K(1.0) / x, h, l);
     } else {
-        gf__poly_split_dd(gf__Q1_asy, GF__LEN(gf__Q1_asy), 1.0 / x, h, l);
+        gf__poly_split_dd(gf__Q1_asy, GF__LEN(gf__Q1_asy), GF__K(1.0) / x, h, l);
     }
 }
 
 /* (rh + rl) / sqrt(x) as a double-double: the square root gets one Newton
    correction and the quotient its exact remainder. */
-static inline void gf__div_sqrt_dd(double rh, double rl, double x, double *qh, double *ql)
+static inline void gf__div_sqrt_dd(gf_real rh, gf_real rl, gf_real x, gf_real *qh, gf_real *ql)
 {
-    double s = sqrt(x), p, pe, sl, q, p2, pe2;
+    gf_real s = GF__SQRT(x), p, pe, sl, q, p2, pe2;
     gf__two_prod(s, s, &p, &pe);
-    sl = ((x - p) - pe) / (2.0 * s); /* sqrt(x) = s + sl to 2^-104 */
+    sl = ((x - p) - pe) / (GF__K(2.0) * s); /* sqrt(x) = s + sl to 2^-104 */
     q = rh / s;
     gf__two_prod(q, s, &p2, &pe2);
     *qh = q;
     *ql = ((((rh - p2) - pe2) + rl) - q * sl) / s;
 }
 
-static double gf__bessel_i(int n, double x, int scaled)
+static gf_real gf__bessel_i(int n, gf_real x, int scaled)
 {
-    double ax = fabs(x), r;
-    if (ax < 1e-20) {
+    gf_real ax = GF__FABS(x), r;
+    if (ax < GF__K(1e-20)) {
         /* I0 = 1 + x^2/4, I1 = x/2 (1 + x^2/8): the x^2 terms are below an
            ulp; this also keeps the sign of I1(-0) and of subnormal x */
-        if (n == 0) return scaled ? exp(-ax) : 1.0;
-        return 0.5 * x;
+        if (n == 0) return scaled ? GF__EXP(-ax) : GF__K(1.0);
+        return GF__K(0.5) * x;
     }
-    if (ax < 2.0) {
+    if (ax < GF__K(2.0)) {
         /* x (not |x|) multiplies I1's series so that I1(-0) = -0 */
-        double t = ax * ax, h, l, e;
+        gf_real t = ax * ax, h, l, e;
         if (n == 0) {
             gf__two_sum(gf__I0_small[0],
                         t * (gf__I0_small[1] + t * gf__poly(gf__I0_small + 2, GF__LEN(gf__I0_small) - 2, t)),
@@ -1175,54 +1549,54 @@ static double gf__bessel_i(int n, double x, int scaled)
             gf__two_prod(x, gf__poly_acc(gf__I1_small, GF__LEN(gf__I1_small), t), &h, &l);
         }
         if (!scaled) return h + l;
-        e = exp(-ax);
-        return gf__mul_dd(e, 0.0, h, l);
+        e = GF__EXP(-ax);
+        return gf__mul_dd(e, GF__K(0.0), h, l);
     }
-    if (!(ax <= GF__DBL_MAX) || (ax > 714.0 && !scaled)) {
+    if (!(ax <= GF__RMAX) || (ax > GF__I_OVF && !scaled)) {
         if (ax != ax) return x + x;
-        r = scaled ? 0.0 : HUGE_VAL; /* I0(x), |I1(x)| > DBL_MAX beyond 713.99 */
-    } else if (ax > 1e300) {
+        r = scaled ? GF__K(0.0) : GF__HUGE; /* I0(x), |I1(x)| > DBL_MAX beyond 713.99 */
+    } else if (ax > GF__BIG) {
         /* beyond the verified range: avoid the split products overflowing */
-        double rh, rl;
+        gf_real rh, rl;
         gf__r_scaled(n, ax, &rh, &rl);
-        r = rh / sqrt(ax);
+        r = rh / GF__SQRT(ax);
     } else {
-        double rh, rl, qh, ql;
+        gf_real rh, rl, qh, ql;
         gf__r_scaled(n, ax, &rh, &rl);
         gf__div_sqrt_dd(rh, rl, ax, &qh, &ql);
         if (scaled) {
             r = qh + ql;
-        } else if (ax < 600.0) {
-            r = gf__mul_dd(exp(ax), 0.0, qh, ql);
-        } else if (ax < 709.0) {
+        } else if (ax < GF__I_SPLIT_MAX) {
+            r = gf__mul_dd(GF__EXP(ax), GF__K(0.0), qh, ql);
+        } else if (ax < GF__I_EXP_MAX) {
             /* Dekker's split needs |factor| < 2^995: scale by 2^-128 exactly */
-            r = gf__mul_dd(exp(ax) * 2.938735877055719e-39, 0.0, qh, ql) * 3.402823669209385e38;
+            r = gf__mul_dd(GF__EXP(ax) * GF__I_SCALE_DN, GF__K(0.0), qh, ql) * GF__I_SCALE_UP;
         } else {
-            double h = exp(0.5 * ax); /* exp(ax) itself would overflow first */
-            r = gf__mul_dd(h, 0.0, qh, ql) * h;
+            gf_real h = GF__EXP(GF__K(0.5) * ax); /* exp(ax) itself would overflow first */
+            r = gf__mul_dd(h, GF__K(0.0), qh, ql) * h;
         }
     }
-    return (n == 1 && x < 0.0) ? -r : r;
+    return (n == 1 && x < GF__K(0.0)) ? -r : r;
 }
 
-GFDEF double gf_bessel_i0(double x) { return gf__bessel_i(0, x, 0); }
-GFDEF double gf_bessel_i1(double x) { return gf__bessel_i(1, x, 0); }
-GFDEF double gf_bessel_i0_scaled(double x) { return gf__bessel_i(0, x, 1); }
-GFDEF double gf_bessel_i1_scaled(double x) { return gf__bessel_i(1, x, 1); }
+GFDEF gf_real gf_bessel_i0(gf_real x) { return gf__bessel_i(0, x, 0); }
+GFDEF gf_real gf_bessel_i1(gf_real x) { return gf__bessel_i(1, x, 0); }
+GFDEF gf_real gf_bessel_i0_scaled(gf_real x) { return gf__bessel_i(0, x, 1); }
+GFDEF gf_real gf_bessel_i1_scaled(gf_real x) { return gf__bessel_i(1, x, 1); }
 
 /* ------------------------------------------------------------------------ */
 /* Root finding                                                              */
 /* ------------------------------------------------------------------------ */
 
-static inline int gf__finite(double x) { return x - x == 0.0; } /* false for NaN, inf */
+static inline int gf__finite(gf_real x) { return x - x == GF__K(0.0); } /* false for NaN, inf */
 
-static int gf__root_args_ok(double a, double b, double abs_tol, double rel_tol, int max_iter)
+static int gf__root_args_ok(gf_real a, gf_real b, gf_real abs_tol, gf_real rel_tol, int max_iter)
 {
     return gf__finite(a) && gf__finite(b) && gf__finite(abs_tol) && gf__finite(rel_tol) &&
-           abs_tol >= 0.0 && rel_tol >= 0.0 && max_iter >= 1;
+           abs_tol >= GF__K(0.0) && rel_tol >= GF__K(0.0) && max_iter >= 1;
 }
 
-static void gf__root_fill(gf_root_result *out, double x, double fx, double lo, double hi, int it)
+static void gf__root_fill(gf_root_result *out, gf_real x, gf_real fx, gf_real lo, gf_real hi, int it)
 {
     out->root = x;
     out->f_root = fx;
@@ -1240,10 +1614,10 @@ static void gf__root_fill(gf_root_result *out, double x, double fx, double lo, d
  * ~ 4 log2(|b - a| / tol) steps without progress it bisects.
  * Tolerance per step: tol1 = abs_tol + rel_tol |b| + 2 eps |b| + DBL_TRUE_MIN,
  * so a zero tolerance still ends at full precision. */
-GFDEF int gf_root_brent(gf_fn f, void *ctx, double a, double b, double abs_tol,
-                        double rel_tol, int max_iter, gf_root_result *out)
+GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
+                        gf_real rel_tol, int max_iter, gf_root_result *out)
 {
-    double fa, fb, fc, c, d, e;
+    gf_real fa, fb, fc, c, d, e;
     int it = 0;
     if (!out) return GF_EINVAL;
     gf__root_fill(out, GF__NAN, GF__NAN, GF__NAN, GF__NAN, 0);
@@ -1251,33 +1625,33 @@ GFDEF int gf_root_brent(gf_fn f, void *ctx, double a, double b, double abs_tol,
     fa = f(a, ctx);
     fb = f(b, ctx);
     if (fa != fa || fb != fb) return GF_EINVAL;
-    if (fa == 0.0) { gf__root_fill(out, a, fa, a, a, 0); return GF_OK; }
-    if (fb == 0.0) { gf__root_fill(out, b, fb, b, b, 0); return GF_OK; }
-    if ((fa > 0.0) == (fb > 0.0)) return GF_EINVAL;
+    if (fa == GF__K(0.0)) { gf__root_fill(out, a, fa, a, a, 0); return GF_OK; }
+    if (fb == GF__K(0.0)) { gf__root_fill(out, b, fb, b, b, 0); return GF_OK; }
+    if ((fa > GF__K(0.0)) == (fb > GF__K(0.0))) return GF_EINVAL;
     c = a; fc = fa; d = e = b - a;
     for (;;) {
-        double tol1, m;
-        if ((fb > 0.0) == (fc > 0.0)) { c = a; fc = fa; d = e = b - a; }
-        if (fabs(fc) < fabs(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
-        tol1 = 0.5 * (abs_tol + rel_tol * fabs(b)) + 2.0 * 2.220446049250313e-16 * fabs(b) +
-               4.9406564584124654e-324;
-        m = 0.5 * (c - b);
+        gf_real tol1, m;
+        if ((fb > GF__K(0.0)) == (fc > GF__K(0.0))) { c = a; fc = fa; d = e = b - a; }
+        if (GF__FABS(fc) < GF__FABS(fb)) { a = b; b = c; c = a; fa = fb; fb = fc; fc = fa; }
+        tol1 = GF__K(0.5) * (abs_tol + rel_tol * GF__FABS(b)) + GF__K(2.0) * GF__EPS * GF__FABS(b) +
+               GF__TRUE_MIN;
+        m = GF__K(0.5) * (c - b);
         gf__root_fill(out, b, fb, b, c, it);
-        if (fabs(m) <= tol1 || fb == 0.0) return GF_OK;
+        if (GF__FABS(m) <= tol1 || fb == GF__K(0.0)) return GF_OK;
         if (it >= max_iter) return GF_ENOCONV;
-        if (fabs(e) >= tol1 && fabs(fa) > fabs(fb)) {
-            double p, q, r, sr = fb / fa;
+        if (GF__FABS(e) >= tol1 && GF__FABS(fa) > GF__FABS(fb)) {
+            gf_real p, q, r, sr = fb / fa;
             if (a == c) { /* secant */
-                p = 2.0 * m * sr;
-                q = 1.0 - sr;
+                p = GF__K(2.0) * m * sr;
+                q = GF__K(1.0) - sr;
             } else {      /* inverse quadratic interpolation */
                 q = fa / fc;
                 r = fb / fc;
-                p = sr * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0));
-                q = (q - 1.0) * (r - 1.0) * (sr - 1.0);
+                p = sr * (GF__K(2.0) * m * q * (q - r) - (b - a) * (r - GF__K(1.0)));
+                q = (q - GF__K(1.0)) * (r - GF__K(1.0)) * (sr - GF__K(1.0));
             }
-            if (p > 0.0) q = -q; else p = -p;
-            if (2.0 * p < 3.0 * m * q - fabs(tol1 * q) && p < fabs(0.5 * e * q)) {
+            if (p > GF__K(0.0)) q = -q; else p = -p;
+            if (GF__K(2.0) * p < GF__K(3.0) * m * q - GF__FABS(tol1 * q) && p < GF__FABS(GF__K(0.5) * e * q)) {
                 e = d;
                 d = p / q;
             } else {
@@ -1290,7 +1664,7 @@ GFDEF int gf_root_brent(gf_fn f, void *ctx, double a, double b, double abs_tol,
         }
         a = b;
         fa = fb;
-        b += fabs(d) > tol1 ? d : (m > 0.0 ? tol1 : -tol1);
+        b += GF__FABS(d) > tol1 ? d : (m > GF__K(0.0) ? tol1 : -tol1);
         fb = f(b, ctx);
         it++;
         if (fb != fb) { gf__root_fill(out, GF__NAN, GF__NAN, b, c, it); return GF_EINVAL; }
@@ -1303,10 +1677,10 @@ GFDEF int gf_root_brent(gf_fn f, void *ctx, double a, double b, double abs_tol,
  * bracket is bisected.  Each bisection halves the bracket, so at most
  * ~ 1100 + (steps that are Newton) evaluations are possible; max_iter caps
  * the total. */
-GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, double x0, double a, double b,
-                         double abs_tol, double rel_tol, int max_iter, gf_root_result *out)
+GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
+                         gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
 {
-    double fa, fb, da, db, lo, hi, x, fx, dfx, dx, dx_old;
+    gf_real fa, fb, da, db, lo, hi, x, fx, dfx, dx, dx_old;
     int it = 0;
     if (!out) return GF_EINVAL;
     gf__root_fill(out, GF__NAN, GF__NAN, GF__NAN, GF__NAN, 0);
@@ -1314,27 +1688,27 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, double x0, double a, double b,
     fdf(a, ctx, &fa, &da);
     fdf(b, ctx, &fb, &db);
     if (fa != fa || fb != fb) return GF_EINVAL;
-    if (fa == 0.0) { gf__root_fill(out, a, fa, a, a, 0); return GF_OK; }
-    if (fb == 0.0) { gf__root_fill(out, b, fb, b, b, 0); return GF_OK; }
-    if ((fa > 0.0) == (fb > 0.0)) return GF_EINVAL;
-    if (fa < 0.0) { lo = a; hi = b; } else { lo = b; hi = a; }
+    if (fa == GF__K(0.0)) { gf__root_fill(out, a, fa, a, a, 0); return GF_OK; }
+    if (fb == GF__K(0.0)) { gf__root_fill(out, b, fb, b, b, 0); return GF_OK; }
+    if ((fa > GF__K(0.0)) == (fb > GF__K(0.0))) return GF_EINVAL;
+    if (fa < GF__K(0.0)) { lo = a; hi = b; } else { lo = b; hi = a; }
     x = x0;
-    if (!((x > a && x < b) || (x > b && x < a))) x = 0.5 * (a + b);
-    dx_old = fabs(b - a);
+    if (!((x > a && x < b) || (x > b && x < a))) x = GF__K(0.5) * (a + b);
+    dx_old = GF__FABS(b - a);
     dx = dx_old;
     fdf(x, ctx, &fx, &dfx);
     it = 1;
     for (;;) {
-        double tol, xn;
+        gf_real tol, xn;
         if (fx != fx) { gf__root_fill(out, GF__NAN, GF__NAN, lo, hi, it); return GF_EINVAL; }
-        if (fx == 0.0) { gf__root_fill(out, x, fx, x, x, it); return GF_OK; }
-        if (fx < 0.0) lo = x; else hi = x;
+        if (fx == GF__K(0.0)) { gf__root_fill(out, x, fx, x, x, it); return GF_OK; }
+        if (fx < GF__K(0.0)) lo = x; else hi = x;
         gf__root_fill(out, x, fx, lo, hi, it);
-        tol = abs_tol + rel_tol * fabs(x) + 2.220446049250313e-16 * fabs(x) + 4.9406564584124654e-324;
-        if (fabs(hi - lo) <= 2.0 * tol) return GF_OK;
+        tol = abs_tol + rel_tol * GF__FABS(x) + GF__EPS * GF__FABS(x) + GF__TRUE_MIN;
+        if (GF__FABS(hi - lo) <= GF__K(2.0) * tol) return GF_OK;
         if (it >= max_iter) return GF_ENOCONV;
         xn = x - fx / dfx;
-        if (gf__finite(xn) && fabs(xn - x) <= tol && xn >= (lo < hi ? lo : hi) &&
+        if (gf__finite(xn) && GF__FABS(xn - x) <= tol && xn >= (lo < hi ? lo : hi) &&
             xn <= (lo < hi ? hi : lo)) {
             /* converged: the step is within tolerance and stays in the closed
                bracket (x itself may be an end of it, so the strict test below
@@ -1347,16 +1721,16 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, double x0, double a, double b,
             return GF_OK;
         }
         if (gf__finite(xn) && ((xn > lo && xn < hi) || (xn > hi && xn < lo)) &&
-            fabs(xn - x) <= 0.5 * fabs(dx_old)) {
+            GF__FABS(xn - x) <= GF__K(0.5) * GF__FABS(dx_old)) {
             dx_old = dx;
             dx = xn - x;
             x = xn;
         } else {
             dx_old = dx;
-            dx = 0.5 * (hi - lo);
+            dx = GF__K(0.5) * (hi - lo);
             x = lo + dx;
         }
-        if (fabs(dx) <= tol) {
+        if (GF__FABS(dx) <= tol) {
             /* converged on the step; report the point with the new value */
             fdf(x, ctx, &fx, &dfx);
             it++;
@@ -1373,11 +1747,11 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, double x0, double a, double b,
 /* Quadrature                                                                */
 /* ------------------------------------------------------------------------ */
 
-GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, double a, double b, int n, int panels,
-                                 double *result)
+GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n, int panels,
+                                 gf_real *result)
 {
-    const double *xs, *ws;
-    double h, sum = 0.0;
+    const gf_real *xs, *ws;
+    gf_real h, sum = GF__K(0.0);
     int p, i, half;
     if (!result) return GF_EINVAL;
     *result = GF__NAN;
@@ -1390,11 +1764,11 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, double a, double b, int n, 
     }
     if (!f || panels < 1 || !gf__finite(a) || !gf__finite(b)) return GF_EINVAL;
     half = n / 2;
-    h = (b - a) / (double)panels;
+    h = (b - a) / (gf_real)panels;
     for (p = 0; p < panels; p++) {
-        double mid = a + ((double)p + 0.5) * h, r = 0.5 * h, s = 0.0;
+        gf_real mid = a + ((gf_real)p + GF__K(0.5)) * h, r = GF__K(0.5) * h, s = GF__K(0.0);
         for (i = 0; i < half; i++) {
-            double d = r * xs[i];
+            gf_real d = r * xs[i];
             s += ws[i] * (f(mid - d, ctx) + f(mid + d, ctx));
         }
         sum += r * s;
@@ -1408,56 +1782,52 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, double a, double b, int n, 
 /* The flow model (Louge 2003).  d = 1, g = 1 throughout.                    */
 /* ======================================================================== */
 
-#define GF__A2 4.250768916459731          /* 4 (1 + 9 pi/32) / sqrt(pi), Eq. (16) */
-#define GF__SQRT_PI 1.7724538509055159
-#define GF__PI 3.141592653589793
-#define GF__PIO4 0.7853981633974483
-#define GF__NU_F 0.49                     /* Eq. (12)-(13) */
-#define GF__NU_C 0.64
-#define GF__HALF_PI 1.5707963267948966
+#define GF__A2 GF__K(4.250768916459731)          /* 4 (1 + 9 pi/32) / sqrt(pi), Eq. (16) */
+#define GF__NU_F GF__K(0.49)                     /* Eq. (12)-(13) */
+#define GF__NU_C GF__K(0.64)
 
-static inline double gf__a3(double e_eff) { return 24.0 * (1.0 - e_eff) / GF__SQRT_PI; } /* (18) */
+static inline gf_real gf__a3(gf_real e_eff) { return GF__K(24.0) * (GF__K(1.0) - e_eff) / GF__SQRT_PI; } /* (18) */
 
-GFDEF double gf_g12(double nu)
+GFDEF gf_real gf_g12(gf_real nu)
 {
     /* Eq. (12) below nu_f, Torquato's (13) above */
-    if (!(nu >= 0.0 && nu < GF__NU_C)) return GF__NAN;
-    if (nu <= GF__NU_F) return (2.0 - nu) / (2.0 * (1.0 - nu) * (1.0 - nu) * (1.0 - nu));
-    return (2.0 - GF__NU_F) * (GF__NU_C - GF__NU_F) /
-           (2.0 * (1.0 - GF__NU_F) * (1.0 - GF__NU_F) * (1.0 - GF__NU_F) * (GF__NU_C - nu));
+    if (!(nu >= GF__K(0.0) && nu < GF__NU_C)) return GF__NAN;
+    if (nu <= GF__NU_F) return (GF__K(2.0) - nu) / (GF__K(2.0) * (GF__K(1.0) - nu) * (GF__K(1.0) - nu) * (GF__K(1.0) - nu));
+    return (GF__K(2.0) - GF__NU_F) * (GF__NU_C - GF__NU_F) /
+           (GF__K(2.0) * (GF__K(1.0) - GF__NU_F) * (GF__K(1.0) - GF__NU_F) * (GF__K(1.0) - GF__NU_F) * (GF__NU_C - nu));
 }
 
-static void gf__nu_cubic(double nu, void *ctx, double *f, double *df)
+static void gf__nu_cubic(gf_real nu, void *ctx, gf_real *f, gf_real *df)
 {
     /* nu^2 (2 - nu) - 2 y (1 - nu)^3 = 0  <=>  nu^2 g12(nu) = y, Eq. (12) */
-    double y = *(const double *)ctx, om = 1.0 - nu;
-    *f = nu * nu * (2.0 - nu) - 2.0 * y * om * om * om;
-    *df = nu * (4.0 - 3.0 * nu) + 6.0 * y * om * om;
+    gf_real y = *(const gf_real *)ctx, om = GF__K(1.0) - nu;
+    *f = nu * nu * (GF__K(2.0) - nu) - GF__K(2.0) * y * om * om * om;
+    *df = nu * (GF__K(4.0) - GF__K(3.0) * nu) + GF__K(6.0) * y * om * om;
 }
 
-GFDEF int gf_nu_from_pressure(double y, double *nu)
+GFDEF int gf_nu_from_pressure(gf_real y, gf_real *nu)
 {
     /* y_f = nu_f^2 g12(nu_f): below it Eq. (12) applies (a cubic, solved by
        safeguarded Newton on [0, nu_f]); above it Eq. (13), where
        nu^2 / (nu_c - nu) = K y is a quadratic with the stable root below. */
-    const double om = 1.0 - GF__NU_F;
-    const double y_f = GF__NU_F * GF__NU_F * (2.0 - GF__NU_F) / (2.0 * om * om * om);
+    const gf_real om = GF__K(1.0) - GF__NU_F;
+    const gf_real y_f = GF__NU_F * GF__NU_F * (GF__K(2.0) - GF__NU_F) / (GF__K(2.0) * om * om * om);
     if (!nu) return GF_EINVAL;
     *nu = GF__NAN;
-    if (!(y >= 0.0)) return GF_EINVAL;
-    if (y > GF__DBL_MAX) { *nu = GF__NU_C; return GF_OK; }
+    if (!(y >= GF__K(0.0))) return GF_EINVAL;
+    if (y > GF__RMAX) { *nu = GF__NU_C; return GF_OK; }
     if (y >= y_f) {
-        double K = 2.0 * om * om * om / ((2.0 - GF__NU_F) * (GF__NU_C - GF__NU_F)), ky = K * y;
-        *nu = 2.0 * ky * GF__NU_C / (ky + sqrt(ky * ky + 4.0 * ky * GF__NU_C));
-        if (*nu >= GF__NU_C) *nu = GF__NU_C * (1.0 - 2.220446049250313e-16); /* y ~ DBL_MAX */
+        gf_real K = GF__K(2.0) * om * om * om / ((GF__K(2.0) - GF__NU_F) * (GF__NU_C - GF__NU_F)), ky = K * y;
+        *nu = GF__K(2.0) * ky * GF__NU_C / (ky + GF__SQRT(ky * ky + GF__K(4.0) * ky * GF__NU_C));
+        if (*nu >= GF__NU_C) *nu = GF__NU_C * (GF__K(1.0) - GF__EPS); /* y ~ DBL_MAX */
         return GF_OK;
     }
-    if (y == 0.0) { *nu = 0.0; return GF_OK; }
+    if (y == GF__K(0.0)) { *nu = GF__K(0.0); return GF_OK; }
     {
         gf_root_result r;
-        double yy = y, x0 = sqrt(y); /* nu^2 ~ y for small y */
-        int st = gf_root_newton(gf__nu_cubic, &yy, x0 < GF__NU_F ? x0 : 0.5 * GF__NU_F, 0.0,
-                                GF__NU_F, 0.0, 4.0 * 2.220446049250313e-16, 100, &r);
+        gf_real yy = y, x0 = GF__SQRT(y); /* nu^2 ~ y for small y */
+        int st = gf_root_newton(gf__nu_cubic, &yy, x0 < GF__NU_F ? x0 : GF__K(0.5) * GF__NU_F, GF__K(0.0),
+                                GF__NU_F, GF__K(0.0), GF__K(4.0) * GF__EPS, 100, &r);
         if (st != GF_OK) return st;
         *nu = r.root;
     }
@@ -1466,30 +1836,30 @@ GFDEF int gf_nu_from_pressure(double y, double *nu)
 
 /* Material checks and the quantities every relation uses. */
 typedef struct {
-    double mu, a1, a3, A, sqrtA;  /* A = a1 a3 */
-    double tan_min, tan_max, tan_maxb;
+    gf_real mu, a1, a3, A, sqrtA;  /* A = a1 a3 */
+    gf_real tan_min, tan_max, tan_maxb;
 } gf__mat;
 
 static int gf__mat_init(const gf_material *m, gf__mat *q)
 {
-    double mu, e, a1;
+    gf_real mu, e, a1;
     if (!m) return GF_EINVAL;
     mu = m->mu_e;
     e = m->e_eff;
     a1 = m->a1;
     if (!(gf__finite(mu) && gf__finite(e) && gf__finite(a1))) return GF_EINVAL;
-    if (!(mu > 0.0 && e > 0.0 && e < 1.0 && a1 > 0.0)) return GF_EINVAL;
+    if (!(mu > GF__K(0.0) && e > GF__K(0.0) && e < GF__K(1.0) && a1 > GF__K(0.0))) return GF_EINVAL;
     q->mu = mu;
     q->a1 = a1;
     q->a3 = gf__a3(e);
     q->A = a1 * q->a3;
-    q->sqrtA = sqrt(q->A);
+    q->sqrtA = GF__SQRT(q->A);
     /* Eq. (25) takes the smaller root of (23); it is the physical one (zero
        at alpha_max) only when 2 mu_E < sqrt(a1 a3). */
-    if (!(2.0 * mu < q->sqrtA)) return GF_EINVAL;
-    q->tan_min = mu / (1.0 + 4.0 * mu * mu / q->A); /* (24) */
-    q->tan_max = 0.25 * q->sqrtA;                   /* (26) */
-    q->tan_maxb = q->A / (8.0 * mu);                /* (47) */
+    if (!(GF__K(2.0) * mu < q->sqrtA)) return GF_EINVAL;
+    q->tan_min = mu / (GF__K(1.0) + GF__K(4.0) * mu * mu / q->A); /* (24) */
+    q->tan_max = GF__K(0.25) * q->sqrtA;                   /* (26) */
+    q->tan_maxb = q->A / (GF__K(8.0) * mu);                /* (47) */
     return GF_OK;
 }
 
@@ -1499,20 +1869,20 @@ GFDEF int gf_material_check(const gf_material *m)
     return gf__mat_init(m, &q);
 }
 
-GFDEF int gf_material_from_limits(double alpha_min, double alpha_max, double a1, gf_material *out)
+GFDEF int gf_material_from_limits(gf_real alpha_min, gf_real alpha_max, gf_real a1, gf_material *out)
 {
-    double T, tm, mu, e;
+    gf_real T, tm, mu, e;
     if (!out) return GF_EINVAL;
     out->mu_e = out->e_eff = GF__NAN;
     out->a1 = a1;
-    if (!(alpha_min > 0.0 && alpha_min < alpha_max && alpha_max < GF__HALF_PI)) return GF_EINVAL;
-    if (!(a1 > 0.0 && gf__finite(a1))) return GF_EINVAL;
-    T = tan(alpha_max);
-    tm = tan(alpha_min);
+    if (!(alpha_min > GF__K(0.0) && alpha_min < alpha_max && alpha_max < GF__HALF_PI)) return GF_EINVAL;
+    if (!(a1 > GF__K(0.0) && gf__finite(a1))) return GF_EINVAL;
+    T = GF__TAN(alpha_max);
+    tm = GF__TAN(alpha_min);
     /* (52), rationalised: 2 (T/tm)(T - sqrt(T^2 - tm^2)) = 2 T tm / (T + sqrt(...)) */
-    mu = 2.0 * T * tm / (T + sqrt((T - tm) * (T + tm)));
-    e = 1.0 - 2.0 * GF__SQRT_PI / (3.0 * a1) * T * T; /* (53) */
-    if (!(e > 0.0)) return GF_EINVAL;
+    mu = GF__K(2.0) * T * tm / (T + GF__SQRT((T - tm) * (T + tm)));
+    e = GF__K(1.0) - GF__K(2.0) * GF__SQRT_PI / (GF__K(3.0) * a1) * T * T; /* (53) */
+    if (!(e > GF__K(0.0))) return GF_EINVAL;
     out->mu_e = mu;
     out->e_eff = e;
     return gf_material_check(out);
@@ -1526,72 +1896,72 @@ GFDEF int gf_flow_limits(const gf_material *m, gf_limits *out)
     out->alpha_min = out->alpha_max = out->alpha_max_basal = GF__NAN;
     st = gf__mat_init(m, &q);
     if (st != GF_OK) return st;
-    out->alpha_min = atan(q.tan_min);
-    out->alpha_max = atan(q.tan_max);
-    out->alpha_max_basal = atan(q.tan_maxb);
+    out->alpha_min = GF__ATAN(q.tan_min);
+    out->alpha_max = GF__ATAN(q.tan_max);
+    out->alpha_max_basal = GF__ATAN(q.tan_maxb);
     return GF_OK;
 }
 
 /* m^2 of Eq. (45) */
-static inline double gf__m2(const gf__mat *q, double t)
+static inline gf_real gf__m2(const gf__mat *q, gf_real t)
 {
-    return q->a3 / (2.0 * GF__A2) * (1.0 - q->A / (4.0 * q->mu) * (1.0 / t - 1.0 / q->mu));
+    return q->a3 / (GF__K(2.0) * GF__A2) * (GF__K(1.0) - q->A / (GF__K(4.0) * q->mu) * (GF__K(1.0) / t - GF__K(1.0) / q->mu));
 }
 
-static int gf__alpha_ok(double alpha) { return alpha > 0.0 && alpha < GF__HALF_PI; }
+static int gf__alpha_ok(gf_real alpha) { return alpha > GF__K(0.0) && alpha < GF__HALF_PI; }
 
-GFDEF int gf_h_stop(const gf_material *m, double alpha, double *h_stop)
+GFDEF int gf_h_stop(const gf_material *m, gf_real alpha, gf_real *h_stop)
 {
     gf__mat q;
-    double t;
+    gf_real t;
     int st;
     if (!h_stop) return GF_EINVAL;
     *h_stop = GF__NAN;
     st = gf__mat_init(m, &q);
     if (st != GF_OK) return st;
     if (!gf__alpha_ok(alpha)) return GF_EINVAL;
-    t = tan(alpha);
-    if (t <= q.tan_min) { *h_stop = HUGE_VAL; return GF_ESTOPS; }
+    t = GF__TAN(alpha);
+    if (t <= q.tan_min) { *h_stop = GF__HUGE; return GF_ESTOPS; }
     if (t > q.tan_maxb) return GF_EACCEL;
-    *h_stop = GF__J01 / sqrt(gf__m2(&q, t)); /* (46) */
+    *h_stop = GF__J01 / GF__SQRT(gf__m2(&q, t)); /* (46) */
     return GF_OK;
 }
 
-typedef struct { double kappa, m; } gf__hs_ctx;
+typedef struct { gf_real kappa, m; } gf__hs_ctx;
 
-static double gf__hstop_agitated_fn(double y, void *ctx)
+static gf_real gf__hstop_agitated_fn(gf_real y, void *ctx)
 {
     const gf__hs_ctx *c = (const gf__hs_ctx *)ctx;
     return c->kappa * gf_bessel_j0(y) - c->m * gf_bessel_j1(y); /* (56), y = m h'_stop */
 }
 
-GFDEF int gf_h_stop_agitated(const gf_material *m, double alpha, const gf_base *base, double *h_stop)
+GFDEF int gf_h_stop_agitated(const gf_material *m, gf_real alpha, const gf_base *base, gf_real *h_stop)
 {
     gf__mat q;
     gf__hs_ctx c;
     gf_root_result r;
-    double t, sin_th, cos_th;
+    gf_real t, sin_th, cos_th;
     int st;
     if (!h_stop) return GF_EINVAL;
     *h_stop = GF__NAN;
     st = gf__mat_init(m, &q);
     if (st != GF_OK) return st;
     if (!gf__alpha_ok(alpha) || !base) return GF_EINVAL;
-    if (!(base->d_b > 0.0 && gf__finite(base->d_b) && base->delta >= 0.0 && gf__finite(base->delta)))
+    if (!(base->d_b > GF__K(0.0) && gf__finite(base->d_b) && base->delta >= GF__K(0.0) && gf__finite(base->delta)))
         return GF_EINVAL;
-    if (!(base->e_w >= 0.0 && base->e_w < 1.0)) return GF_EINVAL;
-    sin_th = (1.0 - base->d_b + base->delta) / (1.0 + base->d_b); /* bump geometry, Sec. VII */
-    if (!(sin_th > 0.0 && sin_th <= 1.0)) return GF_EINVAL;
-    t = tan(alpha);
-    if (t <= q.tan_min) { *h_stop = HUGE_VAL; return GF_ESTOPS; }
+    if (!(base->e_w >= GF__K(0.0) && base->e_w < GF__K(1.0))) return GF_EINVAL;
+    sin_th = (GF__K(1.0) - base->d_b + base->delta) / (GF__K(1.0) + base->d_b); /* bump geometry, Sec. VII */
+    if (!(sin_th > GF__K(0.0) && sin_th <= GF__K(1.0))) return GF_EINVAL;
+    t = GF__TAN(alpha);
+    if (t <= q.tan_min) { *h_stop = GF__HUGE; return GF_ESTOPS; }
     if (t > q.tan_maxb) return GF_EACCEL;
-    cos_th = sqrt((1.0 - sin_th) * (1.0 + sin_th));
+    cos_th = GF__SQRT((GF__K(1.0) - sin_th) * (GF__K(1.0) + sin_th));
     /* (55): (1 - cos)/sin^2 = 1/(1 + cos), which has no 0/0 */
-    c.kappa = 4.0 / GF__A2 * sqrt(2.0 / GF__PI) * (1.0 - base->e_w) / (1.0 + cos_th);
-    c.m = sqrt(gf__m2(&q, t));
+    c.kappa = GF__K(4.0) / GF__A2 * GF__SQRT(GF__K(2.0) / GF__PI) * (GF__K(1.0) - base->e_w) / (GF__K(1.0) + cos_th);
+    c.m = GF__SQRT(gf__m2(&q, t));
     /* kappa J0 - m J1 falls from kappa > 0 at 0 to -m J1(j01) < 0 at j01,
        monotonically (J0/J1 decreases there): one root */
-    st = gf_root_brent(gf__hstop_agitated_fn, &c, 0.0, GF__J01, 0.0, 4.0 * 2.220446049250313e-16,
+    st = gf_root_brent(gf__hstop_agitated_fn, &c, GF__K(0.0), GF__J01, GF__K(0.0), GF__K(4.0) * GF__EPS,
                        200, &r);
     if (st != GF_OK) return st;
     *h_stop = r.root / c.m;
@@ -1603,64 +1973,64 @@ GFDEF int gf_h_stop_agitated(const gf_material *m, double alpha, const gf_base *
  * derivative is 2 / (pi x M_n^2) (the Wronskian).  Equation (51) and the
  * h_min condition become equations between phases, each with exactly one
  * root, which is what makes the basal-layer solution unambiguous. */
-static void gf__theta(int n, double x, double *th, double *dth, double *mod)
+static void gf__theta(int n, gf_real x, gf_real *th, gf_real *dth, gf_real *mod)
 {
-    if (x <= 0.0) {
+    if (x <= GF__K(0.0)) {
         *th = -GF__HALF_PI;
-        *dth = 0.0;
-        *mod = HUGE_VAL;
-    } else if (x >= 2.0) {
-        double F, phi, est;
+        *dth = GF__K(0.0);
+        *mod = GF__HUGE;
+    } else if (x >= GF__K(2.0)) {
+        gf_real F, phi, est;
         gf__modphase(n, x, &F, &phi, &est);
-        *th = (x - (double)(2 * n + 1) * GF__PIO4) + phi;
-        *dth = 1.0 / (1.0 + F);
-        *mod = sqrt(GF__TWO_OVER_PI * (1.0 + F) / x);
+        *th = (x - (gf_real)(2 * n + 1) * GF__PIO4) + phi;
+        *dth = GF__K(1.0) / (GF__K(1.0) + F);
+        *mod = GF__SQRT(GF__TWO_OVER_PI * (GF__K(1.0) + F) / x);
     } else {
-        double j, y, m2;
+        gf_real j, y, m2;
         if (n == 0) {
-            j = x < 1.0 ? gf__j0_small(x) : gf__jy_mid(0, x);
-            y = x < 1.0 ? gf__y0_small(x, j) : gf__jy_mid(2, x);
+            j = x < GF__K(1.0) ? gf__j0_small(x) : gf__jy_mid(0, x);
+            y = x < GF__K(1.0) ? gf__y0_small(x, j) : gf__jy_mid(2, x);
         } else {
-            j = x < 1.0 ? gf__j1_small(x) : gf__jy_mid(1, x);
-            y = x < 1.0 ? gf__y1_small(x, j) : gf__jy_mid(3, x);
+            j = x < GF__K(1.0) ? gf__j1_small(x) : gf__jy_mid(1, x);
+            y = x < GF__K(1.0) ? gf__y1_small(x, j) : gf__jy_mid(3, x);
         }
         m2 = j * j + y * y;
-        *th = atan2(y, j); /* J_n > 0 on (0, 2): the principal value is continuous */
+        *th = GF__ATAN2(y, j); /* J_n > 0 on (0, 2): the principal value is continuous */
         *dth = GF__TWO_OVER_PI / (x * m2);
-        *mod = sqrt(m2);
+        *mod = GF__SQRT(m2);
     }
 }
 
-typedef struct { int n; double target; } gf__theta_ctx;
+typedef struct { int n; gf_real target; } gf__theta_ctx;
 
-static void gf__theta_fdf(double x, void *ctx, double *f, double *df)
+static void gf__theta_fdf(gf_real x, void *ctx, gf_real *f, gf_real *df)
 {
     const gf__theta_ctx *c = (const gf__theta_ctx *)ctx;
-    double th, mod;
+    gf_real th, mod;
     gf__theta(c->n, x, &th, df, &mod);
     *f = th - c->target;
 }
 
 /* x with theta_n(x) = target, on the bracket [lo, hi] */
-static int gf__theta_inverse(int n, double target, double lo, double hi, double x0, double *x)
+static int gf__theta_inverse(int n, gf_real target, gf_real lo, gf_real hi, gf_real x0, gf_real *x)
 {
     gf__theta_ctx c;
     gf_root_result r;
     int st;
     c.n = n;
     c.target = target;
-    st = gf_root_newton(gf__theta_fdf, &c, x0, lo, hi, 0.0, 4.0 * 2.220446049250313e-16, 100, &r);
+    st = gf_root_newton(gf__theta_fdf, &c, x0, lo, hi, GF__K(0.0), GF__K(4.0) * GF__EPS, 100, &r);
     *x = r.root;
     return st;
 }
 
 /* J0 and Y0 at x > 0 */
-static void gf__jy0(double x, double *j, double *y)
+static void gf__jy0(gf_real x, gf_real *j, gf_real *y)
 {
-    if (x < 1.0) {
+    if (x < GF__K(1.0)) {
         *j = gf__j0_small(x);
         *y = gf__y0_small(x, *j);
-    } else if (x < 2.0) {
+    } else if (x < GF__K(2.0)) {
         *j = gf__jy_mid(0, x);
         *y = gf__jy_mid(2, x);
     } else {
@@ -1676,27 +2046,27 @@ static void gf__jy0(double x, double *j, double *y)
  * large X, where an absolute error of ulp(X) in x would otherwise become a
  * phase error. */
 typedef struct {
-    double X, rho, phiX, j0X, y0X;
+    gf_real X, rho, phiX, j0X, y0X;
 } gf__basal;
 
-static void gf__basal_init(gf__basal *c, double X)
+static void gf__basal_init(gf__basal *c, gf_real X)
 {
-    double F, est;
+    gf_real F, est;
     c->X = X;
     gf__jy0(X, &c->j0X, &c->y0X);
     gf__modphase(0, X, &F, &c->phiX, &est); /* X > j01 > 2 */
-    c->rho = sqrt(GF__TWO_OVER_PI * (1.0 + F) / X);
+    c->rho = GF__SQRT(GF__TWO_OVER_PI * (GF__K(1.0) + F) / X);
 }
 
 /* W at x = X - v (v >= 0 exact) */
-static double gf__basal_w(const gf__basal *c, double x, double v)
+static gf_real gf__basal_w(const gf__basal *c, gf_real x, gf_real v)
 {
-    if (x >= 2.0) {
-        double F, phi, est;
+    if (x >= GF__K(2.0)) {
+        gf_real F, phi, est;
         gf__modphase(0, x, &F, &phi, &est);
-        return c->rho * sqrt(GF__TWO_OVER_PI * (1.0 + F) / x) * sin(v + (c->phiX - phi));
+        return c->rho * GF__SQRT(GF__TWO_OVER_PI * (GF__K(1.0) + F) / x) * GF__SIN(v + (c->phiX - phi));
     } else {
-        double j, y;
+        gf_real j, y;
         gf__jy0(x, &j, &y);
         return c->y0X * j - c->j0X * y;
     }
@@ -1711,34 +2081,34 @@ static double gf__basal_w(const gf__basal *c, double x, double v)
  *  a < 2 (alpha near alpha_min or h near h_min): in u = ln x, where
  *    x W(x) is entire (Y0's logarithm becomes polynomial in u); panels of
  *    width <= 3 in u, order 16 each: < 1e-14 measured even for a = 3e-4. */
-static double gf__basal_integral(const gf__basal *c, double a)
+static gf_real gf__basal_integral(const gf__basal *c, gf_real a)
 {
-    double sum = 0.0;
+    gf_real sum = GF__K(0.0);
     int i;
-    if (a >= 2.0) {
-        double r = 0.5 * (c->X - a);
-        if (a >= 10.0) {
+    if (a >= GF__K(2.0)) {
+        gf_real r = GF__K(0.5) * (c->X - a);
+        if (a >= GF__K(10.0)) {
             for (i = 0; i < 4; i++) {
-                double d = r * gf__gl8_x[i], vp = r + d, vm = r - d;
+                gf_real d = r * gf__gl8_x[i], vp = r + d, vm = r - d;
                 sum += gf__gl8_w[i] * (gf__basal_w(c, c->X - vp, vp) + gf__basal_w(c, c->X - vm, vm));
             }
         } else {
             for (i = 0; i < 8; i++) {
-                double d = r * gf__gl16_x[i], vp = r + d, vm = r - d;
+                gf_real d = r * gf__gl16_x[i], vp = r + d, vm = r - d;
                 sum += gf__gl16_w[i] * (gf__basal_w(c, c->X - vp, vp) + gf__basal_w(c, c->X - vm, vm));
             }
         }
         return r * sum;
     } else {
-        double la = log(a), lX = log(c->X), width = lX - la;
-        int p, panels = 1 + (int)(width / 3.0);
+        gf_real la = GF__LOG(a), lX = GF__LOG(c->X), width = lX - la;
+        int p, panels = 1 + (int)(width / GF__K(3.0));
         if (panels > 16) panels = 16; /* a > X e^-48: beyond any flow */
         for (p = 0; p < panels; p++) {
-            double lo = la + width * (double)p / (double)panels;
-            double hi = la + width * (double)(p + 1) / (double)panels;
-            double mid = 0.5 * (lo + hi), r = 0.5 * (hi - lo), s = 0.0;
+            gf_real lo = la + width * (gf_real)p / (gf_real)panels;
+            gf_real hi = la + width * (gf_real)(p + 1) / (gf_real)panels;
+            gf_real mid = GF__K(0.5) * (lo + hi), r = GF__K(0.5) * (hi - lo), s = GF__K(0.0);
             for (i = 0; i < 8; i++) {
-                double d = r * gf__gl16_x[i], xp = exp(mid + d), xm = exp(mid - d);
+                gf_real d = r * gf__gl16_x[i], xp = GF__EXP(mid + d), xm = GF__EXP(mid - d);
                 s += gf__gl16_w[i] * (xp * gf__basal_w(c, xp, c->X - xp) + xm * gf__basal_w(c, xm, c->X - xm));
             }
             sum += r * s;
@@ -1749,20 +2119,20 @@ static double gf__basal_integral(const gf__basal *c, double a)
 
 /* int_0^y I0(t) dt = sum (y/2)^(2j) y / ((2j+1) (j!)^2), y <= lambda0 (terms
  * fall by > 3.5 from the second on: 20 terms reach 1e-17 relative) */
-static double gf__int_i0(double y)
+static gf_real gf__int_i0(gf_real y)
 {
-    double q = 0.25 * y * y, term = y, sum = y;
+    gf_real q = GF__K(0.25) * y * y, term = y, sum = y;
     int j;
     for (j = 1; j < 20; j++) {
-        term *= q / ((double)j * (double)j);
-        sum += term / (double)(2 * j + 1);
+        term *= q / ((gf_real)j * (gf_real)j);
+        sum += term / (gf_real)(2 * j + 1);
     }
     return sum;
 }
 
 static void gf__flow_fill_nan(gf_flow *f)
 {
-    double nan = GF__NAN;
+    gf_real nan = GF__NAN;
     f->eta_core = f->xi_core = f->nu_core = f->k = f->ell = nan;
     f->m = f->eta_b = f->xi_b = f->h_stop = f->h_min = f->b = nan;
     f->u_b = f->u_surface = f->ubar = f->ubar_ratio = f->beta = f->flow_rate = nan;
@@ -1776,10 +2146,10 @@ static int gf__flow_done(gf_flow *f, int st)
     return st;
 }
 
-GFDEF int gf_flow_solve(const gf_material *mat, double alpha, double h, gf_flow *out)
+GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flow *out)
 {
     gf__mat q;
-    double t, sa, x_ell, th, dth, mod, target, X, xb, j0X, y0X, m1b, K, sb, c4;
+    gf_real t, sa, x_ell, th, dth, mod, target, X, xb, j0X, y0X, m1b, K, sb, c4;
     gf__basal bas;
     int st;
     if (!out) return GF_EINVAL;
@@ -1789,42 +2159,42 @@ GFDEF int gf_flow_solve(const gf_material *mat, double alpha, double h, gf_flow 
     if (mat) out->material = *mat;
     else out->material.mu_e = out->material.e_eff = out->material.a1 = GF__NAN;
     st = gf__mat_init(mat, &q);
-    if (st != GF_OK || !gf__alpha_ok(alpha) || !(h > 0.0 && h <= GF__DBL_MAX)) {
+    if (st != GF_OK || !gf__alpha_ok(alpha) || !(h > GF__K(0.0) && h <= GF__RMAX)) {
         gf__flow_fill_nan(out);
         return gf__flow_done(out, GF_EINVAL);
     }
-    t = tan(alpha);
-    sa = sin(alpha);
+    t = GF__TAN(alpha);
+    sa = GF__SIN(alpha);
     if (t <= q.tan_min) return gf__flow_done(out, GF_ESTOPS);
 
     /* basal flow, Sec. V: eta_b (44), Xi_b = (1 - eta_b) C with C = a1 a3/(8 mu), m (45), (46) */
     if (t <= q.tan_maxb) {
-        out->eta_b = q.mu / t - 8.0 * q.mu * q.mu / q.A;
-        out->xi_b = (1.0 - out->eta_b) * t / (1.0 - out->eta_b * t / q.mu);
-        out->m = sqrt(gf__m2(&q, t));
+        out->eta_b = q.mu / t - GF__K(8.0) * q.mu * q.mu / q.A;
+        out->xi_b = (GF__K(1.0) - out->eta_b) * t / (GF__K(1.0) - out->eta_b * t / q.mu);
+        out->m = GF__SQRT(gf__m2(&q, t));
         out->h_stop = GF__J01 / out->m;
     }
     if (t >= q.tan_max) return gf__flow_done(out, GF_EACCEL);
 
     /* core, Sec. III: (25), (10), (29), (27) */
-    out->eta_core = q.mu * (1.0 / t - 8.0 * q.mu / q.A) -
-                    4.0 * q.mu / q.sqrtA * sqrt(1.0 - q.mu / t + 4.0 * q.mu * q.mu / q.A);
-    out->xi_core = (1.0 - out->eta_core) * t / (1.0 - out->eta_core * t / q.mu);
-    out->nu_core = 0.545 + 0.066 * out->eta_core;
-    out->w_core = 2.0 * sqrt(out->xi_core * sa / (q.A * out->nu_core * gf_g12(out->nu_core)));
+    out->eta_core = q.mu * (GF__K(1.0) / t - GF__K(8.0) * q.mu / q.A) -
+                    GF__K(4.0) * q.mu / q.sqrtA * GF__SQRT(GF__K(1.0) - q.mu / t + GF__K(4.0) * q.mu * q.mu / q.A);
+    out->xi_core = (GF__K(1.0) - out->eta_core) * t / (GF__K(1.0) - out->eta_core * t / q.mu);
+    out->nu_core = GF__K(0.545) + GF__K(0.066) * out->eta_core;
+    out->w_core = GF__K(2.0) * GF__SQRT(out->xi_core * sa / (q.A * out->nu_core * gf_g12(out->nu_core)));
 
     /* surface layer, Sec. IV: (31), (33), (32) with Xi-bar_core = Xi_core */
-    out->k = sqrt(q.a3 / (2.0 * GF__A2) - 8.0 * t * t / (q.a1 * GF__A2));
+    out->k = GF__SQRT(q.a3 / (GF__K(2.0) * GF__A2) - GF__K(8.0) * t * t / (q.a1 * GF__A2));
     out->ell = GF__LAMBDA0 / out->k;
-    out->w_surf = out->w_core * sqrt(out->ell) / gf_bessel_i0(GF__LAMBDA0);
-    out->flux_error_surface = GF__A2 / (2.0 * q.a3) / (out->ell * out->ell); /* (35) */
+    out->w_surf = out->w_core * GF__SQRT(out->ell) / gf_bessel_i0(GF__LAMBDA0);
+    out->flux_error_surface = GF__A2 / (GF__K(2.0) * q.a3) / (out->ell * out->ell); /* (35) */
 
     /* h_min: h - b(h) = ell, i.e. x_b = m ell in (51), i.e.
        theta_0(m h) = theta_1(m ell) + pi (theta_0 > pi/2, so m h > j01 > 2) */
     x_ell = out->m * out->ell;
     gf__theta(1, x_ell, &th, &dth, &mod);
     target = th + GF__PI;
-    st = gf__theta_inverse(0, target, 2.0, target + GF__PIO4 + 1.0, target + GF__PIO4, &X);
+    st = gf__theta_inverse(0, target, GF__K(2.0), target + GF__PIO4 + GF__K(1.0), target + GF__PIO4, &X);
     if (st != GF_OK) return gf__flow_done(out, GF_ENOCONV);
     out->h_min = X / out->m;
 
@@ -1835,8 +2205,8 @@ GFDEF int gf_flow_solve(const gf_material *mat, double alpha, double h, gf_flow 
     X = out->m * h;
     gf__theta(0, X, &th, &dth, &mod);
     target = th - GF__PI;
-    st = gf__theta_inverse(1, target, 0.0, X, target + 3.0 * GF__PIO4 > 0.0 &&
-                           target + 3.0 * GF__PIO4 < X ? target + 3.0 * GF__PIO4 : 0.5 * X, &xb);
+    st = gf__theta_inverse(1, target, GF__K(0.0), X, target + GF__K(3.0) * GF__PIO4 > GF__K(0.0) &&
+                           target + GF__K(3.0) * GF__PIO4 < X ? target + GF__K(3.0) * GF__PIO4 : GF__K(0.5) * X, &xb);
     if (st != GF_OK) return gf__flow_done(out, GF_ENOCONV);
     out->b = h - xb / out->m;
     if (h <= out->h_min) return gf__flow_done(out, GF_ESHALLOW);
@@ -1849,80 +2219,80 @@ GFDEF int gf_flow_solve(const gf_material *mat, double alpha, double h, gf_flow 
     y0X = bas.y0X;
     gf__theta(1, xb, &th, &dth, &m1b);
     sb = h - out->b;
-    K = out->w_core * sqrt(sb) * GF__PI * xb * m1b / (2.0 * sqrt(j0X * j0X + y0X * y0X));
+    K = out->w_core * GF__SQRT(sb) * GF__PI * xb * m1b / (GF__K(2.0) * GF__SQRT(j0X * j0X + y0X * y0X));
     out->w1 = K * y0X;
     out->w2 = -K * j0X;
 
     /* velocities: du/ds = -(4/a1) Xi w (20); u = 0 at the base */
-    c4 = 4.0 / q.a1;
+    c4 = GF__K(4.0) / q.a1;
     out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb);
-    out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (2.0 / 3.0) *
-                                (sb * sqrt(sb) - out->ell * sqrt(out->ell)); /* (28) */
+    out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) *
+                                (sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell)); /* (28) */
     out->u_surface = out->u_ell + c4 * t * out->w_surf / out->k * gf__int_i0(GF__LAMBDA0);
     /* h ubar = int_0^h s |du/ds| ds (by parts), each layer in closed form:
        surface int s I0(ks) = s I1(ks)/k; core int s^{3/2} = (2/5) s^{5/2};
        basal int s w = 2 K / (pi m^2) (the (h-b) terms cancel by (51), the
        rest is the Wronskian at m h) */
     out->flow_rate = c4 * (t * out->w_surf * out->ell * gf_bessel_i1(GF__LAMBDA0) / out->k +
-                           out->xi_core * out->w_core * 0.4 *
-                               (sb * sb * sqrt(sb) - out->ell * out->ell * sqrt(out->ell)) +
-                           out->xi_b * 2.0 * K / (GF__PI * out->m * out->m));
+                           out->xi_core * out->w_core * GF__K(0.4) *
+                               (sb * sb * GF__SQRT(sb) - out->ell * out->ell * GF__SQRT(out->ell)) +
+                           out->xi_b * GF__K(2.0) * K / (GF__PI * out->m * out->m));
     out->ubar = out->flow_rate / h;
-    out->ubar_ratio = out->ubar / (h * sqrt(h));
-    out->beta = out->ubar / sqrt(h) / (h / out->h_stop);
-    out->flux_error_basal = GF__A2 / (2.0 * q.a3) / (sb * sb); /* (35) at z = b */
+    out->ubar_ratio = out->ubar / (h * GF__SQRT(h));
+    out->beta = out->ubar / GF__SQRT(h) / (h / out->h_stop);
+    out->flux_error_basal = GF__A2 / (GF__K(2.0) * q.a3) / (sb * sb); /* (35) at z = b */
     return gf__flow_done(out, GF_OK);
 }
 
 /* X - x = m h - m (h - z) = m z, formed without cancellation */
-static inline double gf__m_offset(const gf_flow *f, double z) { return f->m * z; }
+static inline gf_real gf__m_offset(const gf_flow *f, gf_real z) { return f->m * z; }
 
 /* volume fraction from (21) with nu-bar = nu_core and stress fraction eta */
-static double gf__nu_at(const gf_flow *f, double eta, double s, double w)
+static gf_real gf__nu_at(const gf_flow *f, gf_real eta, gf_real s, gf_real w)
 {
-    double y, nu;
-    if (w == 0.0) return GF__NU_C;
-    y = f->nu_core * cos(f->alpha) * (1.0 - eta * tan(f->alpha) / f->material.mu_e) * s / (4.0 * w * w);
+    gf_real y, nu;
+    if (w == GF__K(0.0)) return GF__NU_C;
+    y = f->nu_core * GF__COS(f->alpha) * (GF__K(1.0) - eta * GF__TAN(f->alpha) / f->material.mu_e) * s / (GF__K(4.0) * w * w);
     if (gf_nu_from_pressure(y, &nu) != GF_OK) return GF__NAN;
     return nu;
 }
 
-GFDEF int gf_flow_at(const gf_flow *f, double z, gf_point *out)
+GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
 {
-    double s, t, c4;
+    gf_real s, t, c4;
     if (!out) return GF_EINVAL;
     out->z = z;
     out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
     out->layer = -1;
-    if (!f || f->status != GF_OK || !(z >= 0.0 && z <= f->h)) return GF_EINVAL;
+    if (!f || f->status != GF_OK || !(z >= GF__K(0.0) && z <= f->h)) return GF_EINVAL;
     s = f->h - z;
-    t = tan(f->alpha);
-    c4 = 4.0 / f->material.a1;
+    t = GF__TAN(f->alpha);
+    c4 = GF__K(4.0) / f->material.a1;
     if (z <= f->b) {
-        double x = f->m * s, K;
+        gf_real x = f->m * s, K;
         gf__basal bas;
         out->layer = GF_LAYER_BASAL;
         out->eta = f->eta_b;
-        if (z == 0.0) {
-            out->w = 0.0;
-            out->u = 0.0;
+        if (z == GF__K(0.0)) {
+            out->w = GF__K(0.0);
+            out->u = GF__K(0.0);
         } else {
             gf__basal_init(&bas, f->m * f->h);
             /* w1 = K Y0(X), w2 = -K J0(X) (see gf_flow_solve) */
-            K = fabs(bas.y0X) >= fabs(bas.j0X) ? f->w1 / bas.y0X : -f->w2 / bas.j0X;
+            K = GF__FABS(bas.y0X) >= GF__FABS(bas.j0X) ? f->w1 / bas.y0X : -f->w2 / bas.j0X;
             out->w = K * gf__basal_w(&bas, x, gf__m_offset(f, z)); /* (48) */
-            if (out->w < 0.0) out->w = 0.0; /* rounding next to the base */
+            if (out->w < GF__K(0.0)) out->w = GF__K(0.0); /* rounding next to the base */
             out->u = c4 * f->xi_b * K / f->m * gf__basal_integral(&bas, x);
         }
     } else if (s >= f->ell) {
         out->layer = GF_LAYER_CORE;
         out->eta = f->eta_core;
-        out->w = f->w_core * sqrt(s); /* (27) */
-        out->u = f->u_b + c4 * f->xi_core * f->w_core * (2.0 / 3.0) *
-                              ((f->h - f->b) * sqrt(f->h - f->b) - s * sqrt(s)); /* (28) */
+        out->w = f->w_core * GF__SQRT(s); /* (27) */
+        out->u = f->u_b + c4 * f->xi_core * f->w_core * (GF__K(2.0) / GF__K(3.0)) *
+                              ((f->h - f->b) * GF__SQRT(f->h - f->b) - s * GF__SQRT(s)); /* (28) */
     } else {
         out->layer = GF_LAYER_SURFACE;
-        out->eta = 0.0;
+        out->eta = GF__K(0.0);
         out->w = f->w_surf * gf_bessel_i0(f->k * s); /* (32) */
         out->u = f->u_ell + c4 * t * f->w_surf / f->k * (gf__int_i0(GF__LAMBDA0) - gf__int_i0(f->k * s));
     }
@@ -1931,7 +2301,7 @@ GFDEF int gf_flow_at(const gf_flow *f, double z, gf_point *out)
     return GF_OK;
 }
 
-GFDEF int gf_flow_profile(const gf_flow *f, int n, const double *z, gf_point *out)
+GFDEF int gf_flow_profile(const gf_flow *f, int n, const gf_real *z, gf_point *out)
 {
     int i, st;
     if (n < 0 || (n > 0 && (!z || !out))) return GF_EINVAL;
@@ -1942,28 +2312,28 @@ GFDEF int gf_flow_profile(const gf_flow *f, int n, const double *z, gf_point *ou
     return GF_OK;
 }
 
-GFDEF int gf_flow_mass_average(const gf_flow *f, double *u_mass)
+GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
 {
     /* int nu u dz / int nu dz by Gauss-Legendre (32 points) per layer; in
        the surface layer s = ell tau^2 removes the sqrt(s) behaviour of nu
        at the free surface */
-    double num = 0.0, den = 0.0, lay[3][2];
+    gf_real num = GF__K(0.0), den = GF__K(0.0), lay[3][2];
     int L, i, st;
     if (!u_mass) return GF_EINVAL;
     *u_mass = GF__NAN;
     if (!f || f->status != GF_OK) return GF_EINVAL;
-    lay[0][0] = 0.0; lay[0][1] = f->b;
+    lay[0][0] = GF__K(0.0); lay[0][1] = f->b;
     lay[1][0] = f->b; lay[1][1] = f->h - f->ell;
-    lay[2][0] = 0.0; lay[2][1] = 1.0; /* tau */
+    lay[2][0] = GF__K(0.0); lay[2][1] = GF__K(1.0); /* tau */
     for (L = 0; L < 3; L++) {
-        double a = lay[L][0], bb = lay[L][1], mid = 0.5 * (a + bb), r = 0.5 * (bb - a);
+        gf_real a = lay[L][0], bb = lay[L][1], mid = GF__K(0.5) * (a + bb), r = GF__K(0.5) * (bb - a);
         for (i = 0; i < 32; i++) {
-            double node = mid + r * (i < 16 ? gf__gl32_x[i] : -gf__gl32_x[i - 16]);
-            double wgt = r * gf__gl32_w[i < 16 ? i : i - 16], z = node;
+            gf_real node = mid + r * (i < 16 ? gf__gl32_x[i] : -gf__gl32_x[i - 16]);
+            gf_real wgt = r * gf__gl32_w[i < 16 ? i : i - 16], z = node;
             gf_point p;
             if (L == 2) {
                 z = f->h - f->ell * node * node;
-                wgt *= 2.0 * f->ell * node;
+                wgt *= GF__K(2.0) * f->ell * node;
             }
             st = gf_flow_at(f, z, &p);
             if (st != GF_OK) return st;

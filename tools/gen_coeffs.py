@@ -54,9 +54,38 @@ HALF = mp.mpf(1) / 2
 report = []
 
 
+# The precision being generated: "double" (binary64) or "float" (binary32).
+PREC = "double"
+
+
+def set_prec(p):
+    global PREC
+    PREC = p
+
+
 def rnd(v):
-    """Round an mpf to the nearest double (Python float is IEEE binary64)."""
-    return float(v)
+    """Round an mpf to the nearest number of the precision being generated."""
+    if PREC == "double":
+        return float(v)  # Python float is IEEE binary64, correctly rounded
+    # binary32: round the exact value, not the double (no double rounding)
+    v = mp.mpf(v)
+    if v == 0:
+        return 0.0
+    m, e = mp.frexp(v)              # v = m 2^e, 0.5 <= |m| < 1
+    e = int(e)
+    if e < -125:                    # subnormal range of binary32
+        q = mp.nint(v * mp.mpf(2) ** 149)
+        return float(q * mp.mpf(2) ** -149)
+    q = mp.nint(m * 2 ** 24)        # 24 significant bits, ties to even
+    return float(mp.ldexp(q, e - 24))
+
+
+def mant_bits():
+    return 53 if PREC == "double" else 24
+
+
+def ptol(double_tol, float_tol):
+    return double_tol if PREC == "double" else float_tol
 
 
 def cheb_interp(f, a, b, n):
@@ -127,7 +156,7 @@ def rounding_floor(dc, relative, split_c0):
     if relative or split_c0 or dc[0] == 0.0:
         return 0.0
     m, e = mp.frexp(mp.mpf(dc[0]))
-    return 0.6 * float(mp.ldexp(1, int(e) - 53))
+    return 0.6 * float(mp.ldexp(1, int(e) - mant_bits()))
 
 
 def reexpand(coef, c_old, c_new):
@@ -170,16 +199,22 @@ def pad(rows, width):
 
 
 def c_double(v):
-    # shortest repr that round-trips; C99 strtod reads it exactly.
-    s = repr(float(v))
-    if 'e' not in s and '.' not in s and 'inf' not in s:
+    """A C literal that the compiler reads back exactly (shortest repr for
+    double; 9 significant digits and an f suffix for float)."""
+    if PREC == "double":
+        s = repr(float(v))
+        if 'e' not in s and '.' not in s and 'inf' not in s:
+            s += '.0'
+        return s
+    s = "%.9g" % float(v)
+    if 'e' not in s and '.' not in s:
         s += '.0'
-    return s
+    return s + "f"
 
 
 def emit_table(name, rows, comment):
     out = ["/* %s */" % comment]
-    out.append("static const double %s[%d][%d] = {" % (name, len(rows), len(rows[0])))
+    out.append("static const %s %s[%d][%d] = {" % (PREC, name, len(rows), len(rows[0])))
     for r in rows:
         out.append("  {" + ", ".join(c_double(v) for v in r) + "},")
     out.append("};")
@@ -188,7 +223,7 @@ def emit_table(name, rows, comment):
 
 def emit_vec(name, vals, comment):
     out = ["/* %s */" % comment]
-    out.append("static const double %s[%d] = {" % (name, len(vals)))
+    out.append("static const %s %s[%d] = {" % (PREC, name, len(vals)))
     for i in range(0, len(vals), 3):
         out.append("  " + ", ".join(c_double(v) for v in vals[i:i + 3]) + ",")
     out.append("};")
@@ -243,13 +278,15 @@ def table_over(pieces, f, tol, relative, split_c0=False, tname=""):
 def sec_constants():
     L = []
     pio4 = mp.pi / 4
-    p1 = mp.floor(pio4 * 2 ** 30) / 2 ** 30
-    p2 = mp.floor((pio4 - p1) * 2 ** 60) / 2 ** 60
+    nb = 30 if PREC == "double" else 10  # k < 2^23 (double), k < 2^14 (float)
+    p1 = mp.floor(pio4 * 2 ** nb) / 2 ** nb
+    p2 = mp.floor((pio4 - p1) * 2 ** (2 * nb)) / 2 ** (2 * nb)
     p3 = rnd(pio4 - p1 - p2)
     pi_hi = rnd(mp.pi)
     pi_lo = rnd(mp.pi - pi_hi)
     L.append("/* pi/4 = GF__PIO4_1 + GF__PIO4_2 + GF__PIO4_3; the first two have at most")
-    L.append("   30 significant bits, so k * part is exact for integers |k| < 2^23. */")
+    L.append("   %d significant bits, so k * part is exact for integers |k| < 2^%d. */"
+             % (nb, mant_bits() - nb))
     L.append("#define GF__PIO4_1 %s" % c_double(rnd(p1)))
     L.append("#define GF__PIO4_2 %s" % c_double(rnd(p2)))
     L.append("#define GF__PIO4_3 %s" % c_double(p3))
@@ -269,7 +306,7 @@ def sec_direct(nm):
     # J/Y on [1, 2): direct pieces (no zero there), constant term as hi + lo
     g = {"J0": lambda x: mp.besselj(0, x), "J1": lambda x: mp.besselj(1, x),
          "Y0": lambda x: mp.bessely(0, x), "Y1": lambda x: mp.bessely(1, x)}[nm]
-    rows, deg = table_over(octave_pieces(0, 1, 4), g, 3e-17, True, split_c0=True,
+    rows, deg = table_over(octave_pieces(0, 1, 4), g, ptol(3e-17, 1e-8), True, split_c0=True,
                            tname="%s [1,2)" % nm)
     return emit_table("gf__%s_mid" % nm, pad(rows, deg + 2),
                       "%s(x) on [1,2): {c0_hi, c0_lo, c1, ...}" % nm)
@@ -280,11 +317,11 @@ def sec_phase(n, which):
     F, phi = modphase(n)
     jy = octave_pieces(1, 5, 4)
     if which == "F":
-        rows, deg = table_over(jy, F, 6e-18, False, tname="F%d [2,32)" % n)
+        rows, deg = table_over(jy, F, ptol(6e-18, 3e-9), False, tname="F%d [2,32)" % n)
         return emit_table("gf__F%d_tab" % n, pad(rows, deg + 1),
                           "F%d(x) = (pi x/2)(J%d^2 + Y%d^2) - 1 on [2,32)" % (n, n, n))
     # phase: the floor is 0.6 ulp of |phi| (|phi| <= 0.17 here); 8e-18 absolute
-    rows, deg = table_over(jy, phi, 8e-18, False, tname="phi%d [2,32)" % n)
+    rows, deg = table_over(jy, phi, ptol(8e-18, 4e-9), False, tname="phi%d [2,32)" % n)
     return emit_table("gf__P%d_tab" % n, pad(rows, deg + 1),
                       "phi%d(x) = theta%d(x) - x + %d pi/4 on [2,32)" % (n, n, 2 * n + 1))
 
@@ -298,8 +335,8 @@ def sec_asymptotic():
         A = lambda s, F=F: F(1 / mp.sqrt(s)) / s
         B = lambda s, phi=phi: phi(1 / mp.sqrt(s)) * (1 / mp.sqrt(s))
         # |F| = s |A| <= 1e-3 |A|: absolute 6e-18 on F needs 6e-15 on A; be 10x stricter
-        dcA, eA, nA = fit_piece(A, mp.mpf(0), smax, 6e-16, False, center=0)
-        dcB, eB, nB = fit_piece(B, mp.mpf(0), smax, 8e-17, False, center=0)
+        dcA, eA, nA = fit_piece(A, mp.mpf(0), smax, ptol(6e-16, 2e-6), False, center=0)
+        dcB, eB, nB = fit_piece(B, mp.mpf(0), smax, ptol(8e-17, 4e-8), False, center=0)
         report.append("A%d (x>=32)             degree %2d  abs error %.3g" % (n, nA, float(eA)))
         report.append("B%d (x>=32)             degree %2d  abs error %.3g" % (n, nB, float(eB)))
         L += emit_vec("gf__A%d_asy" % n, dcA, "F%d = s A%d(s), s = 1/x^2, x >= 32" % (n, n))
@@ -318,11 +355,11 @@ def sec_small():
     j1x = lambda x: mp.besselj(1, x) / x
     s0 = lambda x: mp.bessely(0, x) - 2 / mp.pi * mp.log(x) * mp.besselj(0, x)
     s1 = lambda x: (mp.bessely(1, x) - 2 / mp.pi * (mp.log(x) * mp.besselj(1, x) - 1 / x)) / x
-    for (nm, g, tol, rel, what) in [("gf__J0_small", j0, 5e-18, True, "J0 = P(x^2), x < 1"),
-                                    ("gf__J1_small", j1x, 5e-18, True, "J1 = x P(x^2), x < 1"),
-                                    ("gf__S0_small", s0, 4e-18, False,
+    for (nm, g, tol, rel, what) in [("gf__J0_small", j0, ptol(5e-18, 2e-9), True, "J0 = P(x^2), x < 1"),
+                                    ("gf__J1_small", j1x, ptol(5e-18, 2e-9), True, "J1 = x P(x^2), x < 1"),
+                                    ("gf__S0_small", s0, ptol(4e-18, 2e-9), False,
                                      "Y0 = (2/pi) ln(x) J0 + P(x^2), x < 1"),
-                                    ("gf__S1_small", s1, 4e-18, False,
+                                    ("gf__S1_small", s1, ptol(4e-18, 2e-9), False,
                                      "Y1 = (2/pi)(ln(x) J1 - 1/x) + x P(x^2), x < 1")]:
         dc, e, n = fit_piece(sq(g), mp.mpf(0), mp.mpf(1), tol, rel, center=0)
         report.append("%-22s degree %2d  %s error %.3g" % (nm, n, "rel" if rel else "abs", float(e)))
@@ -332,7 +369,15 @@ def sec_small():
     i1x = lambda x: mp.besseli(1, x) / x
     for (nm, g, what) in [("gf__I0_small", i0, "I0 = P(x^2), x < 2"),
                           ("gf__I1_small", i1x, "I1 = x P(x^2), x < 2")]:
-        dc, e, n = fit_piece(sq(g), mp.mpf(0), mp.mpf(4), 4e-18, True, center=0)
+        dc, e, n = fit_piece(sq(g), mp.mpf(0), mp.mpf(4), ptol(4e-18, 2e-9), True, center=0)
+        report.append("%-22s degree %2d  rel error %.3g" % (nm, n, float(e)))
+        L += emit_vec(nm, dc, what)
+    # scaled forms on [0, 2] directly (no exp() call, one rounding less)
+    i0s = lambda x: mp.exp(-x) * mp.besseli(0, x)
+    i1sx = lambda x: mp.exp(-x) * mp.besseli(1, x) / x
+    for (nm, g, what) in [("gf__I0s_small", i0s, "e^-x I0 = P(x), 0 <= x < 2"),
+                          ("gf__I1s_small", i1sx, "e^-x I1 = x P(x), 0 <= x < 2")]:
+        dc, e, n = fit_piece(g, mp.mpf(0), mp.mpf(2), ptol(4e-18, 2e-9), True, center=0)
         report.append("%-22s degree %2d  rel error %.3g" % (nm, n, float(e)))
         L += emit_vec(nm, dc, what)
     return L
@@ -342,12 +387,12 @@ def sec_ipieces(n):
     # I pieces [2, 64): R_n = sqrt(x) e^{-x} I_n(x); constant kept as hi + lo
     L = []
     R = lambda x: mp.sqrt(x) * mp.exp(-x) * mp.besseli(n, x)
-    rows, deg = table_over(octave_pieces(1, 6, 4), R, 2e-17, True, split_c0=True,
+    rows, deg = table_over(octave_pieces(1, 6, 4), R, ptol(2e-17, 5e-9), True, split_c0=True,
                            tname="R%d [2,64)" % n)
     L += emit_table("gf__R%d_tab" % n, pad(rows, deg + 2),
                     "R%d(x) = sqrt(x) e^-x I%d(x) on [2,64): {c0_hi, c0_lo, c1, ...}" % (n, n))
     Q = lambda t: R(1 / t)
-    dc, e, nq = fit_piece(Q, mp.mpf(0), mp.mpf(1) / 64, 2e-17, True, split_c0=True, center=0)
+    dc, e, nq = fit_piece(Q, mp.mpf(0), mp.mpf(1) / 64, ptol(2e-17, 5e-9), True, split_c0=True, center=0)
     report.append("Q%d (x>=64)             degree %2d  rel error %.3g" % (n, nq, float(e)))
     L += emit_vec("gf__Q%d_asy" % n, dc, "R%d = Q%d(1/x), x >= 64: {c0_hi, c0_lo, c1, ...}" % (n, n))
     return L
@@ -360,10 +405,10 @@ def sec_kernels():
     wmax = (mp.pi / 4 + mp.mpf(1) / 32) ** 2
     ks = lambda w: (mp.sin(mp.sqrt(w)) / mp.sqrt(w) - 1) / w
     kc = lambda w: (mp.cos(mp.sqrt(w)) - 1 + w / 2) / (w * w)
-    dc, e, n = fit_piece(ks, mp.mpf(0), wmax, 1e-17 * 6, True, center=0)
+    dc, e, n = fit_piece(ks, mp.mpf(0), wmax, ptol(6e-17, 3e-8), True, center=0)
     report.append("sin kernel             degree %2d  rel error %.3g (of (sin z - z)/z^3)" % (n, float(e)))
     L += emit_vec("gf__sin_k", dc, "sin z = z + z^3 KS(z^2), |z| <= pi/4 + 1/32")
-    dc, e, n = fit_piece(kc, mp.mpf(0), wmax, 1e-17 * 20, True, center=0)
+    dc, e, n = fit_piece(kc, mp.mpf(0), wmax, ptol(2e-16, 1e-7), True, center=0)
     report.append("cos kernel             degree %2d  rel error %.3g (of (cos z - 1 + z^2/2)/z^4)" % (n, float(e)))
     L += emit_vec("gf__cos_k", dc, "cos z = 1 - z^2/2 + z^4 KC(z^2), |z| <= pi/4 + 1/32")
     # Gauss-Legendre, positive nodes (descending) and weights
@@ -382,11 +427,13 @@ SECTIONS = [(sec_constants, ()), (sec_direct, ("J0",)), (sec_direct, ("J1",)),
             (sec_ipieces, (0,)), (sec_ipieces, (1,)), (sec_kernels, ())]
 
 
-def run_section(i):
+def run_section(job):
+    prec, i = job
+    set_prec(prec)
     del report[:]
     fn, args = SECTIONS[i]
     lines = fn(*args)
-    return lines, list(report)
+    return lines, ["[%s] %s" % (prec, r) for r in report]
 
 
 def main():
@@ -396,14 +443,21 @@ def main():
     path = args[0] if args else "granflow.h"
     L = []
     L.append("/* Do not edit by hand: regenerate with  make regen  (needs python3-mpmath).")
-    L.append("   Tables are double precision; piece k of an octave table covers")
+    L.append("   Each table exists in binary32 (float build) and binary64; piece k of an octave table covers")
     L.append("   [2^e (1 + s/4), 2^e (1 + (s+1)/4)) with index 4 (e - e0) + s, and holds")
     L.append("   coefficients of powers of v = x - (piece mid-point), lowest first. */")
+    jobs = [(p, i) for p in ("float", "double") for i in range(len(SECTIONS))]
     with multiprocessing.Pool() as pool:
-        for lines, rep in pool.map(run_section, range(len(SECTIONS)), chunksize=1):
-            L += lines
-            for r in rep:
-                sys.stderr.write(r + "\n")
+        results = pool.map(run_section, jobs, chunksize=1)
+    for k, (lines, rep) in enumerate(results):
+        if k == 0:
+            L.append("#if GF__FLOAT /* ---- binary32 tables: GRANFLOW_REAL float ---- */")
+        if k == len(SECTIONS):
+            L.append("#else /* ---- binary64 tables ---- */")
+        L += lines
+        for r in rep:
+            sys.stderr.write(r + "\n")
+    L.append("#endif /* GF__FLOAT */")
     block = "\n".join(L) + "\n"
     with open(path) as fh:
         src = fh.read()
