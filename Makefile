@@ -20,7 +20,7 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
               $(CC) -x c - -o /dev/null -lgsl -lgslcblas -lm >/dev/null 2>&1 && echo 1)
 GSL_LIBS = -lgsl -lgslcblas
 
-TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model
+TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_float
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl
 endif
@@ -50,6 +50,10 @@ $(B)/test_roots: tests/test_roots.c tests/gf_test.h granflow.h | $(B)/.dir
 $(B)/test_model: tests/test_model.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
+# the float build (GRANFLOW_REAL float) checked against the double build
+$(B)/test_float: tests/test_float.c tests/ref_double.c tests/ref_double.h tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. tests/test_float.c tests/ref_double.c -o $@ -lm
+
 $(B)/test_gsl: tests/test_gsl.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ $(GSL_LIBS) -lm
 
@@ -64,6 +68,12 @@ strict: | $(B)/.dir
 	g++ -x c++ -std=c++11 $(STRICT) -I. -c $(B)/strict.c -o $(B)/strict_cxx.o
 	@printf '#define GRANFLOW_STATIC\n#define GRANFLOW_IMPLEMENTATION\n#include "granflow.h"\nint main(void){return 0;}\n' > $(B)/strict_static.c
 	gcc   -std=c99 $(STRICT) -I. -c $(B)/strict_static.c -o $(B)/strict_static.o
+	@printf '#define GRANFLOW_REAL float\n#define GRANFLOW_IMPLEMENTATION\n#include "granflow.h"\nint main(void){return gf_bessel_j0(0.0f) == 1.0f ? 0 : 1;}\n' > $(B)/strict_float.c
+	gcc   -std=c99 $(STRICT) -I. -c $(B)/strict_float.c -o $(B)/strict_float_gcc.o
+	@if command -v clang >/dev/null; then clang -std=c99 $(STRICT) -I. -c $(B)/strict_float.c -o $(B)/strict_float_clang.o; fi
+	g++ -x c++ -std=c++11 $(STRICT) -I. -c $(B)/strict_float.c -o $(B)/strict_float_cxx.o
+	@if nm $(B)/strict_float_gcc.o | grep -E ' U (sqrt|exp|log|sin|cos|tan|atan|atan2|fabs|fma|pow)$$'; then \
+	    echo "float build calls a double libm function"; exit 1; fi
 
 $(B)/bench_bessel: bench/bench_bessel.c granflow.h | $(B)/.dir
 	$(CC) -O2 -std=c99 -Wall -Wextra -I. $< -o $@ $(GSL_LIBS) -lm

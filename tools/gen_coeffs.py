@@ -35,7 +35,8 @@ Functions approximated (x > 0):
       J0 = P(t), J1 = x P(t),
       Y0 = (2/pi) ln(x) J0 + S0(t),  Y1 = (2/pi)(ln(x) J1 - 1/x) + x S1(t)
   I, 0 <= x < 2, t = x^2:  I0 = P(t), I1 = x P(t)
-  I, 2 <= x < 64 (pieces: 5 octaves x 4), R_n(x) = sqrt(x) e^{-x} I_n(x)
+  I, scaled, 0 <= x < 1/4: e^-x I0 = P(x), e^-x I1 = x P(x)
+  I, 1/4 <= x < 64 (pieces: 8 octaves x 4), R_n(x) = sqrt(x) e^{-x} I_n(x)
   I, x >= 64, t = 1/x on [0, 1/64]: R_n = Q_n(t)
   sin/cos kernels on |z| <= pi/4 + 1/32 (w = z^2):
       sin z = z + z^3 KS(w),  cos z = 1 - w/2 + w^2 KC(w)
@@ -372,25 +373,26 @@ def sec_small():
         dc, e, n = fit_piece(sq(g), mp.mpf(0), mp.mpf(4), ptol(4e-18, 2e-9), True, center=0)
         report.append("%-22s degree %2d  rel error %.3g" % (nm, n, float(e)))
         L += emit_vec(nm, dc, what)
-    # scaled forms on [0, 2] directly (no exp() call, one rounding less)
+    # scaled forms on [0, 1/4] directly in x (no exp() call; the alternating
+    # series is well conditioned there: sum |terms| / value < 1.7)
     i0s = lambda x: mp.exp(-x) * mp.besseli(0, x)
     i1sx = lambda x: mp.exp(-x) * mp.besseli(1, x) / x
-    for (nm, g, what) in [("gf__I0s_small", i0s, "e^-x I0 = P(x), 0 <= x < 2"),
-                          ("gf__I1s_small", i1sx, "e^-x I1 = x P(x), 0 <= x < 2")]:
-        dc, e, n = fit_piece(g, mp.mpf(0), mp.mpf(2), ptol(4e-18, 2e-9), True, center=0)
+    for (nm, g, what) in [("gf__I0s_small", i0s, "e^-x I0 = P(x), 0 <= x < 1/4"),
+                          ("gf__I1s_small", i1sx, "e^-x I1 = x P(x), 0 <= x < 1/4")]:
+        dc, e, n = fit_piece(g, mp.mpf(0), mp.mpf(1) / 4, ptol(4e-18, 2e-9), True, center=0)
         report.append("%-22s degree %2d  rel error %.3g" % (nm, n, float(e)))
         L += emit_vec(nm, dc, what)
     return L
 
 
 def sec_ipieces(n):
-    # I pieces [2, 64): R_n = sqrt(x) e^{-x} I_n(x); constant kept as hi + lo
+    # I pieces [1/4, 64): R_n = sqrt(x) e^{-x} I_n(x); constant kept as hi + lo
     L = []
     R = lambda x: mp.sqrt(x) * mp.exp(-x) * mp.besseli(n, x)
-    rows, deg = table_over(octave_pieces(1, 6, 4), R, ptol(2e-17, 5e-9), True, split_c0=True,
-                           tname="R%d [2,64)" % n)
+    rows, deg = table_over(octave_pieces(-2, 6, 4), R, ptol(2e-17, 5e-9), True, split_c0=True,
+                           tname="R%d [1/4,64)" % n)
     L += emit_table("gf__R%d_tab" % n, pad(rows, deg + 2),
-                    "R%d(x) = sqrt(x) e^-x I%d(x) on [2,64): {c0_hi, c0_lo, c1, ...}" % (n, n))
+                    "R%d(x) = sqrt(x) e^-x I%d(x) on [1/4,64): {c0_hi, c0_lo, c1, ...}" % (n, n))
     Q = lambda t: R(1 / t)
     dc, e, nq = fit_piece(Q, mp.mpf(0), mp.mpf(1) / 64, ptol(2e-17, 5e-9), True, split_c0=True, center=0)
     report.append("Q%d (x>=64)             degree %2d  rel error %.3g" % (n, nq, float(e)))

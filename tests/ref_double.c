@@ -1,0 +1,67 @@
+/* The double build of granflow as the reference for the float build's test
+ * (tests/test_float.c).  GRANFLOW_STATIC keeps the double definitions private
+ * to this file, so they can be linked next to the float build; only the
+ * wrappers below are visible.  The double build is itself verified against
+ * mpmath (tests/test_ref.c): its errors (~1 double ulp) are 2^-29 of a float
+ * ulp, negligible as a reference. */
+#define GRANFLOW_STATIC
+#define GRANFLOW_IMPLEMENTATION
+#include "granflow.h"
+#include "ref_double.h"
+
+double refd_bessel(int which, double x)
+{
+    switch (which) {
+    case 0: return gf_bessel_j0(x);
+    case 1: return gf_bessel_j1(x);
+    case 2: return gf_bessel_y0(x);
+    case 3: return gf_bessel_y1(x);
+    case 4: return gf_bessel_i0(x);
+    case 5: return gf_bessel_i1(x);
+    case 6: return gf_bessel_i0_scaled(x);
+    case 7: return gf_bessel_i1_scaled(x);
+    case 8: return gf_bessel_j0_zero((int)x);
+    default: return gf_bessel_j1_zero((int)x);
+    }
+}
+
+int refd_material(double amin, double amax, double a1, double out[3])
+{
+    gf_material m;
+    int st = gf_material_from_limits(amin, amax, a1, &m);
+    out[0] = m.mu_e;
+    out[1] = m.e_eff;
+    out[2] = m.a1;
+    return st;
+}
+
+int refd_flow(const double mat[3], double alpha, double h, double out[REFD_NFIELDS])
+{
+    gf_material m;
+    gf_flow f;
+    int st;
+    m.mu_e = mat[0];
+    m.e_eff = mat[1];
+    m.a1 = mat[2];
+    st = gf_flow_solve(&m, alpha, h, &f);
+    out[0] = f.eta_core; out[1] = f.xi_core; out[2] = f.nu_core; out[3] = f.k; out[4] = f.ell;
+    out[5] = f.m; out[6] = f.eta_b; out[7] = f.xi_b; out[8] = f.h_stop; out[9] = f.h_min;
+    out[10] = f.b; out[11] = f.u_b; out[12] = f.u_surface; out[13] = f.ubar; out[14] = f.ubar_ratio;
+    out[15] = f.beta; out[16] = f.flow_rate; out[17] = f.flux_error_surface; out[18] = f.flux_error_basal;
+    return st;
+}
+
+int refd_point(const double mat[3], double alpha, double h, double z, double out[4])
+{
+    gf_material m;
+    gf_flow f;
+    gf_point p;
+    int st;
+    m.mu_e = mat[0];
+    m.e_eff = mat[1];
+    m.a1 = mat[2];
+    gf_flow_solve(&m, alpha, h, &f);
+    st = gf_flow_at(&f, z, &p);
+    out[0] = p.u; out[1] = p.w; out[2] = p.nu; out[3] = p.nu_smooth;
+    return st;
+}
