@@ -20,12 +20,12 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
               $(CC) -x c - -o /dev/null -lgsl -lgslcblas -lm >/dev/null 2>&1 && echo 1)
 GSL_LIBS = -lgsl -lgslcblas
 
-TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_float
+TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_float $(B)/firmware_estimator
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl
 endif
 
-EXAMPLES = $(B)/pouliquen_system1
+EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator
 
 .PHONY: all test bench strict regen check-generated clean run
 
