@@ -27,7 +27,7 @@ endif
 
 EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator
 
-.PHONY: all test bench strict regen check-generated clean run
+.PHONY: all test bench strict regen check-generated clean run sanitize valgrind
 
 all: $(EXAMPLES)
 
@@ -80,6 +80,24 @@ $(B)/bench_bessel: bench/bench_bessel.c granflow.h | $(B)/.dir
 
 bench: $(B)/bench_bessel
 	$(B)/bench_bessel
+
+# The test programs again under ASan + UBSan (clang), and under valgrind memcheck.
+SAN = clang -O1 -g -std=c99 -fsanitize=address,undefined -fno-sanitize-recover=all
+SAN_PROGS = $(patsubst $(B)/%,$(B)/san/%,$(TEST_PROGS))
+$(B)/san/%: tests/%.c tests/ref_double.c granflow.h | $(B)/.dir
+	@mkdir -p $(B)/san
+	$(SAN) -Itests -I. $< $(if $(filter test_float,$*),tests/ref_double.c,) -o $@ $(if $(filter test_gsl,$*),$(GSL_LIBS),) -lm
+$(B)/san/firmware_estimator: examples/firmware_estimator.c granflow.h | $(B)/.dir
+	@mkdir -p $(B)/san
+	$(SAN) -I. $< -o $@ -lm
+sanitize: $(SAN_PROGS)
+	@GF_HAVE_GSL=$(HAVE_GSL) sh tests/run.sh $(SAN_PROGS)
+
+valgrind: $(TEST_PROGS)
+	@for p in $(TEST_PROGS); do \
+	    valgrind -q --error-exitcode=99 --leak-check=full $$p > $$p.vg 2>&1 || \
+	        { echo "valgrind: $$p failed"; tail -20 $$p.vg; exit 1; }; \
+	    tail -n 1 $$p.vg; done; echo "valgrind: no errors"
 
 regen:
 	$(PYTHON) tools/gen_coeffs.py granflow.h
