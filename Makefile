@@ -99,6 +99,9 @@ valgrind: $(TEST_PROGS)
 	        { echo "valgrind: $$p failed"; tail -20 $$p.vg; exit 1; }; \
 	    tail -n 1 $$p.vg; done; echo "valgrind: no errors"
 
+# Cortex-M3 / M4F under QEMU, and the footprint figures (embedded/cross.mk)
+include embedded/cross.mk
+
 regen:
 	$(PYTHON) tools/gen_coeffs.py granflow.h
 

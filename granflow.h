@@ -417,7 +417,8 @@ extern "C" {
 #define GF__MANT_BITS 23
 #define GF__EXP_BIAS 127
 typedef uint32_t gf__ubits;
-#if defined(FP_FAST_FMAF) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#if defined(FP_FAST_FMAF) || defined(__FMA__) || \
+    (defined(__ARM_FEATURE_FMA) && defined(__ARM_FP) && (__ARM_FP & 4))
 #define GF__HAVE_FMA 1
 #else
 #define GF__HAVE_FMA 0
@@ -450,7 +451,11 @@ typedef uint32_t gf__ubits;
 #define GF__MANT_BITS 52
 #define GF__EXP_BIAS 1023
 typedef uint64_t gf__ubits;
-#if defined(FP_FAST_FMA) || defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+/* a fused double fma(): on ARM only with a double-precision FPU (__ARM_FP
+   bit 3); an fpv4-sp M4F has single-precision FMA only, and newlib's
+   double fma() there is not fused */
+#if defined(FP_FAST_FMA) || defined(__FMA__) || \
+    (defined(__ARM_FEATURE_FMA) && defined(__ARM_FP) && (__ARM_FP & 8))
 #define GF__HAVE_FMA 1
 #else
 #define GF__HAVE_FMA 0

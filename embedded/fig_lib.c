@@ -1,0 +1,7 @@
+/* embedded/fig_lib.c - granflow alone, as one translation unit, for
+ * `make embedded-figures`: sizes (one section per function, so that
+ * --gc-sections keeps only what fig_main.c reaches), -fstack-usage and
+ * -fcallgraph-info=su for the stack analysis, and nm -u for the heap check.
+ * GRANFLOW_REAL comes from the command line (cross.mk, CROSS_M4F_REAL). */
+#define GRANFLOW_IMPLEMENTATION
+#include "granflow.h"
