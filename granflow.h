@@ -350,9 +350,11 @@ GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out);
 GFDEF int gf_flow_profile(const gf_flow *f, int n, const gf_real *z, gf_point *out);
 
 /** Mass-weighted mean velocity int nu u dz / int nu dz (nu with the layer's
- *  eta), by Gauss-Legendre quadrature per layer (32 points each; the
- *  integrands are smooth inside each layer).  GF_EINVAL unless f solved
- *  with GF_OK. */
+ *  eta), by 32-point Gauss-Legendre quadrature on pieces where the
+ *  integrands are smooth: each layer, split where nu crosses nu_f = 0.49
+ *  (the kink of g12, Eqs. 12-13), the top piece in sqrt(h - z) (nu ~
+ *  sqrt(h - z) at the free surface).  GF_EINVAL unless f solved with
+ *  GF_OK. */
 GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass);
 
 /** The inverse of nu^2 g12(nu) = y for y >= 0 (Eqs. 12-13, 21): the volume
@@ -1924,6 +1926,7 @@ GFDEF int gf_nu_from_pressure(gf_real y, gf_real *nu)
 typedef struct {
     gf_real mu, a1, a3, A, sqrtA;  /* A = a1 a3 */
     gf_real tan_min, tan_max, tan_maxb;
+    gf_real alpha_min, alpha_max, alpha_maxb; /* as gf_flow_limits returns them */
 } gf__mat;
 
 static int gf__mat_init(const gf_material *m, gf__mat *q)
@@ -1946,6 +1949,9 @@ static int gf__mat_init(const gf_material *m, gf__mat *q)
     q->tan_min = mu / (GF__K(1.0) + GF__K(4.0) * mu * mu / q->A); /* (24) */
     q->tan_max = GF__K(0.25) * q->sqrtA;                   /* (26) */
     q->tan_maxb = q->A / (GF__K(8.0) * mu);                /* (47) */
+    q->alpha_min = GF__ATAN(q->tan_min);
+    q->alpha_max = GF__ATAN(q->tan_max);
+    q->alpha_maxb = GF__ATAN(q->tan_maxb);
     return GF_OK;
 }
 
@@ -1982,16 +1988,42 @@ GFDEF int gf_flow_limits(const gf_material *m, gf_limits *out)
     out->alpha_min = out->alpha_max = out->alpha_max_basal = GF__NAN;
     st = gf__mat_init(m, &q);
     if (st != GF_OK) return st;
-    out->alpha_min = GF__ATAN(q.tan_min);
-    out->alpha_max = GF__ATAN(q.tan_max);
-    out->alpha_max_basal = GF__ATAN(q.tan_maxb);
+    out->alpha_min = q.alpha_min;
+    out->alpha_max = q.alpha_max;
+    out->alpha_max_basal = q.alpha_maxb;
     return GF_OK;
 }
 
 /* m^2 of Eq. (45) */
+/* m^2 of Eq. (45), rewritten without its cancellation at alpha_min:
+   1 - (A/4mu)(1/t - 1/mu) = (4 mu^2 + A)(t - t_min) / (4 mu^2 t).  <= 0 means
+   alpha <= alpha_min to within rounding: the callers then report ESTOPS. */
 static inline gf_real gf__m2(const gf__mat *q, gf_real t)
 {
-    return q->a3 / (GF__K(2.0) * GF__A2) * (GF__K(1.0) - q->A / (GF__K(4.0) * q->mu) * (GF__K(1.0) / t - GF__K(1.0) / q->mu));
+    gf_real mu2 = q->mu * q->mu;
+    return q->a3 / (GF__K(2.0) * GF__A2) * (GF__K(4.0) * mu2 + q->A) * (t - q->tan_min) /
+           (GF__K(4.0) * mu2 * t);
+}
+
+/* eta_b of Eq. (44) as 8 mu^2 (t'_max - t) / (A t) (no cancellation near
+   alpha'_max), clamped at 0: alpha_max_basal itself is rounded to nearest
+   and may lie a hair above the exact limit. */
+static inline gf_real gf__eta_b(const gf__mat *q, gf_real t)
+{
+    gf_real e = GF__K(8.0) * q->mu * q->mu * (q->tan_maxb - t) / (q->A * t);
+    return e > GF__K(0.0) ? e : GF__K(0.0);
+}
+
+/* The regime of alpha, decided on the same doubles gf_flow_limits returns
+   and on the computed m^2, so that every caller agrees: 0 stops
+   (alpha <= alpha_min), 1 basal flows only (alpha_max <= alpha <=
+   alpha'_max), 2 above alpha'_max, 3 inside (alpha_min, alpha_max). */
+static int gf__regime(const gf__mat *q, gf_real alpha, gf_real t)
+{
+    if (alpha <= q->alpha_min || !(gf__m2(q, t) > GF__K(0.0))) return 0;
+    if (alpha > q->alpha_maxb) return 2;
+    if (alpha >= q->alpha_max || !(t < q->tan_max)) return 1;
+    return 3;
 }
 
 static int gf__alpha_ok(gf_real alpha) { return alpha > GF__K(0.0) && alpha < GF__HALF_PI; }
@@ -2007,8 +2039,11 @@ GFDEF int gf_h_stop(const gf_material *m, gf_real alpha, gf_real *h_stop)
     if (st != GF_OK) return st;
     if (!gf__alpha_ok(alpha)) return GF_EINVAL;
     t = GF__TAN(alpha);
-    if (t <= q.tan_min) { *h_stop = GF__HUGE; return GF_ESTOPS; }
-    if (t > q.tan_maxb) return GF_EACCEL;
+    switch (gf__regime(&q, alpha, t)) {
+    case 0: *h_stop = GF__HUGE; return GF_ESTOPS;
+    case 2: return GF_EACCEL;
+    default: break;
+    }
     *h_stop = GF__J01 / GF__SQRT(gf__m2(&q, t)); /* (46) */
     return GF_OK;
 }
@@ -2039,8 +2074,11 @@ GFDEF int gf_h_stop_agitated(const gf_material *m, gf_real alpha, const gf_base 
     sin_th = (GF__K(1.0) - base->d_b + base->delta) / (GF__K(1.0) + base->d_b); /* bump geometry, Sec. VII */
     if (!(sin_th > GF__K(0.0) && sin_th <= GF__K(1.0))) return GF_EINVAL;
     t = GF__TAN(alpha);
-    if (t <= q.tan_min) { *h_stop = GF__HUGE; return GF_ESTOPS; }
-    if (t > q.tan_maxb) return GF_EACCEL;
+    switch (gf__regime(&q, alpha, t)) {
+    case 0: *h_stop = GF__HUGE; return GF_ESTOPS;
+    case 2: return GF_EACCEL;
+    default: break;
+    }
     cos_th = GF__SQRT((GF__K(1.0) - sin_th) * (GF__K(1.0) + sin_th));
     /* (55): (1 - cos)/sin^2 = 1/(1 + cos), which has no 0/0 */
     c.kappa = GF__K(4.0) / GF__A2 * GF__SQRT(GF__K(2.0) / GF__PI) * (GF__K(1.0) - base->e_w) / (GF__K(1.0) + cos_th);
@@ -2061,7 +2099,7 @@ GFDEF int gf_h_stop_agitated(const gf_material *m, gf_real alpha, const gf_base 
  * root, which is what makes the basal-layer solution unambiguous. */
 static void gf__theta(int n, gf_real x, gf_real *th, gf_real *dth, gf_real *mod)
 {
-    if (x <= GF__K(0.0)) {
+    if (!(x > GF__K(0.0) && x <= GF__RMAX)) { /* 0, and NaN/inf defensively */
         *th = -GF__HALF_PI;
         *dth = GF__K(0.0);
         *mod = GF__HUGE;
@@ -2239,7 +2277,7 @@ GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flo
     gf__mat q;
     gf_real t, sa, x_ell, th, dth, mod, target, X, xb, delta, j0X, y0X, m1b, K, sb, c4;
     gf__basal bas;
-    int st;
+    int st, regime;
     if (!out) return GF_EINVAL;
     gf__flow_fill_nan(out);
     out->alpha = alpha;
@@ -2253,26 +2291,36 @@ GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flo
     }
     t = GF__TAN(alpha);
     sa = GF__SIN(alpha);
-    if (t <= q.tan_min) return gf__flow_done(out, GF_ESTOPS);
+    regime = gf__regime(&q, alpha, t);
+    if (regime == 0) return gf__flow_done(out, GF_ESTOPS);
 
     /* basal flow, Sec. V: eta_b (44), Xi_b = (1 - eta_b) C with C = a1 a3/(8 mu), m (45), (46) */
-    if (t <= q.tan_maxb) {
-        out->eta_b = q.mu / t - GF__K(8.0) * q.mu * q.mu / q.A;
+    if (regime != 2) {
+        out->eta_b = gf__eta_b(&q, t);
         out->xi_b = (GF__K(1.0) - out->eta_b) * t / (GF__K(1.0) - out->eta_b * t / q.mu);
         out->m = GF__SQRT(gf__m2(&q, t));
         out->h_stop = GF__J01 / out->m;
     }
-    if (t >= q.tan_max) return gf__flow_done(out, GF_EACCEL);
+    if (regime != 3) return gf__flow_done(out, GF_EACCEL);
 
-    /* core, Sec. III: (25), (10), (29), (27) */
-    out->eta_core = q.mu * (GF__K(1.0) / t - GF__K(8.0) * q.mu / q.A) -
-                    GF__K(4.0) * q.mu / q.sqrtA * GF__SQRT(GF__K(1.0) - q.mu / t + GF__K(4.0) * q.mu * q.mu / q.A);
+    /* core, Sec. III: (25), (10), (29), (27).  (25) is P - Q with
+       P = mu/t - mu^2/(2 r^2), Q = (mu/r) sqrt(1 - mu/t + mu^2/(4 r^2)),
+       r = tan(alpha_max); both tend to the same value at alpha_max, so it is
+       evaluated as (P^2 - Q^2)/(P + Q) = mu^2 (r - t)(r + t) / (t^2 r^2 (P + Q)),
+       which has no cancellation (P + Q > 0 because 2 mu < sqrt(a1 a3) = 4 r) */
+    {
+        gf_real r = q.tan_max, P, Q;
+        P = q.mu / t - q.mu * q.mu / (GF__K(2.0) * r * r);
+        Q = q.mu / r * GF__SQRT(GF__K(1.0) - q.mu / t + q.mu * q.mu / (GF__K(4.0) * r * r));
+        out->eta_core = q.mu * q.mu * (r - t) * (r + t) / (t * t * r * r * (P + Q));
+    }
     out->xi_core = (GF__K(1.0) - out->eta_core) * t / (GF__K(1.0) - out->eta_core * t / q.mu);
     out->nu_core = GF__K(0.545) + GF__K(0.066) * out->eta_core;
     out->w_core = GF__K(2.0) * GF__SQRT(out->xi_core * sa / (q.A * out->nu_core * gf_g12(out->nu_core)));
 
     /* surface layer, Sec. IV: (31), (33), (32) with Xi-bar_core = Xi_core */
-    out->k = GF__SQRT(q.a3 / (GF__K(2.0) * GF__A2) - GF__K(8.0) * t * t / (q.a1 * GF__A2));
+    /* k^2 = a3/(2 a2) - 8 t^2/(a1 a2) = (8/(a1 a2)) (r - t)(r + t), r = tan(alpha_max) */
+    out->k = GF__SQRT(GF__K(8.0) / (q.a1 * GF__A2) * (q.tan_max - t) * (q.tan_max + t));
     out->ell = GF__LAMBDA0 / out->k;
     out->w_surf = out->w_core * GF__SQRT(out->ell) / gf_bessel_i0(GF__LAMBDA0);
     out->flux_error_surface = GF__A2 / (GF__K(2.0) * q.a3) / (out->ell * out->ell); /* (35) */
@@ -2420,38 +2468,90 @@ GFDEF int gf_flow_profile(const gf_flow *f, int n, const gf_real *z, gf_point *o
     return GF_OK;
 }
 
+/* nu and u weighted over z in [z0, z1] by Gauss-Legendre (32 points); with
+   top != 0 the variable is tau, z = z1 - (z1 - z0) tau^2, which turns
+   nu ~ sqrt(h - z) at the free surface into a smooth integrand */
+static int gf__mass_segment(const gf_flow *f, gf_real z0, gf_real z1, int top, gf_real *num,
+                            gf_real *den)
+{
+    int i, st;
+    for (i = 0; i < 32; i++) {
+        gf_real x = i < 16 ? gf__gl32_x[i] : -gf__gl32_x[i - 16];
+        gf_real wgt = GF__K(0.5) * gf__gl32_w[i < 16 ? i : i - 16], z;
+        gf_point p;
+        if (top) {
+            gf_real tau = GF__K(0.5) * (GF__K(1.0) + x);
+            z = z1 - (z1 - z0) * tau * tau;
+            wgt *= GF__K(2.0) * (z1 - z0) * tau;
+        } else {
+            z = GF__K(0.5) * (z0 + z1) + GF__K(0.5) * (z1 - z0) * x;
+            wgt *= z1 - z0;
+        }
+        st = gf_flow_at(f, z, &p);
+        if (st != GF_OK) return st;
+        *num += wgt * p.nu * p.u;
+        *den += wgt * p.nu;
+    }
+    return GF_OK;
+}
+
+/* y of Eq. (21) minus y_f = nu_f^2 g12(nu_f) at height z: nu crosses nu_f,
+   where g12 switches from (12) to (13) and nu has a kink, where this is 0 */
+static gf_real gf__y_minus_yf(gf_real z, void *ctx)
+{
+    const gf_flow *f = (const gf_flow *)ctx;
+    const gf_real om = GF__K(1.0) - GF__NU_F;
+    gf_point p;
+    gf_real s = f->h - z;
+    if (gf_flow_at(f, z, &p) != GF_OK || p.w == GF__K(0.0)) return GF__HUGE;
+    return f->nu_core * GF__COS(f->alpha) * (GF__K(1.0) - p.eta * GF__TAN(f->alpha) / f->material.mu_e) * s /
+               (GF__K(4.0) * p.w * p.w) -
+           GF__NU_F * GF__NU_F * (GF__K(2.0) - GF__NU_F) / (GF__K(2.0) * om * om * om);
+}
+
 GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
 {
-    /* int nu u dz / int nu dz by Gauss-Legendre (32 points) per layer; in
-       the surface layer s = ell tau^2 removes the sqrt(s) behaviour of nu
-       at the free surface */
-    gf_real num = GF__K(0.0), den = GF__K(0.0), lay[3][2];
-    int L, i, st;
+    /* int nu u dz / int nu dz, layer by layer (nu jumps at the interfaces),
+       each layer split where nu crosses nu_f (a kink of g12), the surface
+       layer integrated in tau = sqrt(s / ell) (nu ~ sqrt(s)); the pieces are
+       then smooth and 32-point Gauss-Legendre reaches ~1e-15 */
+    gf_real num = GF__K(0.0), den = GF__K(0.0), zb, zl, zc;
+    int st;
     if (!u_mass) return GF_EINVAL;
     *u_mass = GF__NAN;
     if (!f || f->status != GF_OK) return GF_EINVAL;
-    lay[0][0] = GF__K(0.0); lay[0][1] = f->b;
-    lay[1][0] = f->b; lay[1][1] = f->h - f->ell;
-    lay[2][0] = GF__K(0.0); lay[2][1] = GF__K(1.0); /* tau */
-    for (L = 0; L < 3; L++) {
-        gf_real a = lay[L][0], bb = lay[L][1], mid = GF__K(0.5) * (a + bb), r = GF__K(0.5) * (bb - a);
-        for (i = 0; i < 32; i++) {
-            gf_real node = mid + r * (i < 16 ? gf__gl32_x[i] : -gf__gl32_x[i - 16]);
-            gf_real wgt = r * gf__gl32_w[i < 16 ? i : i - 16], z = node;
-            gf_point p;
-            if (L == 2) {
-                z = f->h - f->ell * node * node;
-                wgt *= GF__K(2.0) * f->ell * node;
-            }
-            st = gf_flow_at(f, z, &p);
-            if (st != GF_OK) return st;
-            num += wgt * p.nu * p.u;
-            den += wgt * p.nu;
-        }
+    zb = f->b;
+    zl = f->h - f->ell;
+    /* basal layer: y falls with z (w rises, s falls) from +inf at the base */
+    if (gf__y_minus_yf(zb, (void *)f) < GF__K(0.0)) {
+        gf_root_result r;
+        st = gf_root_brent(gf__y_minus_yf, (void *)f, GF__K(0.0), zb, GF__K(0.0), GF__K(4.0) * GF__EPS, 200, &r);
+        if (st != GF_OK) return st;
+        zc = r.root;
+        if ((st = gf__mass_segment(f, GF__K(0.0), zc, 0, &num, &den)) != GF_OK) return st;
+        if ((st = gf__mass_segment(f, zc, zb, 0, &num, &den)) != GF_OK) return st;
+    } else if ((st = gf__mass_segment(f, GF__K(0.0), zb, 0, &num, &den)) != GF_OK) {
+        return st;
+    }
+    /* core: constant nu */
+    if ((st = gf__mass_segment(f, zb, zl, 0, &num, &den)) != GF_OK) return st;
+    /* surface layer: y rises from 0 at the free surface to its value at s = ell
+       (y ~ s / I0(ks)^2 increases up to ks = lambda0) */
+    if (gf__y_minus_yf(zl, (void *)f) > GF__K(0.0)) {
+        gf_root_result r;
+        st = gf_root_brent(gf__y_minus_yf, (void *)f, zl, f->h * (GF__K(1.0) - GF__EPS), GF__K(0.0),
+                           GF__K(4.0) * GF__EPS, 200, &r);
+        if (st != GF_OK) return st;
+        zc = r.root;
+        if ((st = gf__mass_segment(f, zl, zc, 0, &num, &den)) != GF_OK) return st;
+        if ((st = gf__mass_segment(f, zc, f->h, 1, &num, &den)) != GF_OK) return st;
+    } else if ((st = gf__mass_segment(f, zl, f->h, 1, &num, &den)) != GF_OK) {
+        return st;
     }
     *u_mass = num / den;
     return gf__finite(*u_mass) ? GF_OK : GF_EINVAL;
 }
+
 
 #ifdef __cplusplus
 }
