@@ -22,7 +22,7 @@ GSL_LIBS = -lgsl -lgslcblas
 
 TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_float $(B)/firmware_estimator
 ifeq ($(HAVE_GSL),1)
-TEST_PROGS += $(B)/test_gsl
+TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
 
 EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator
@@ -53,6 +53,9 @@ $(B)/test_model: tests/test_model.c tests/gf_test.h granflow.h | $(B)/.dir
 # the float build (GRANFLOW_REAL float) checked against the double build
 $(B)/test_float: tests/test_float.c tests/ref_double.c tests/ref_double.h tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. tests/test_float.c tests/ref_double.c -o $@ -lm
+
+$(B)/test_model_gsl: tests/test_model_gsl.c tests/model_ref.h tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ $(GSL_LIBS) -lm
 
 $(B)/test_gsl: tests/test_gsl.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ $(GSL_LIBS) -lm

@@ -2533,8 +2533,17 @@ GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
     } else if ((st = gf__mass_segment(f, GF__K(0.0), zb, 0, &num, &den)) != GF_OK) {
         return st;
     }
-    /* core: constant nu */
-    if ((st = gf__mass_segment(f, zb, zl, 0, &num, &den)) != GF_OK) return st;
+    /* core: constant nu, u from (28) integrated in closed form:
+       int u dz = u_b L + C ((h-b)^{3/2} L - (2/5)((h-b)^{5/2} - ell^{5/2})),
+       C = (4/a1) Xi_core w_core (2/3), L = h - b - ell */
+    {
+        gf_real sb = f->h - f->b, L = sb - f->ell, C;
+        C = GF__K(4.0) / f->material.a1 * f->xi_core * f->w_core * (GF__K(2.0) / GF__K(3.0));
+        num += f->nu_core * (f->u_b * L + C * (sb * GF__SQRT(sb) * L -
+                                               GF__K(0.4) * (sb * sb * GF__SQRT(sb) -
+                                                             f->ell * f->ell * GF__SQRT(f->ell))));
+        den += f->nu_core * L;
+    }
     /* surface layer: y rises from 0 at the free surface to its value at s = ell
        (y ~ s / I0(ks)^2 increases up to ks = lambda0) */
     if (gf__y_minus_yf(zl, (void *)f) > GF__K(0.0)) {
