@@ -81,8 +81,12 @@ strict: | $(B)/.dir
 $(B)/bench_bessel: bench/bench_bessel.c granflow.h | $(B)/.dir
 	$(CC) -O2 -std=c99 -Wall -Wextra -I. $< -o $@ $(GSL_LIBS) -lm
 
-bench: $(B)/bench_bessel
+$(B)/bench_model: bench/bench_model.c tests/model_ref.h granflow.h | $(B)/.dir
+	$(CC) -O2 -std=c99 -Wall -Wextra -Wno-unused-function -Itests -I. $< -o $@ $(GSL_LIBS) -lm
+
+bench: $(B)/bench_bessel $(B)/bench_model
 	$(B)/bench_bessel
+	$(B)/bench_model
 
 # The test programs again under ASan + UBSan (clang), and under valgrind memcheck.
 SAN = clang -O1 -g -std=c99 -fsanitize=address,undefined -fno-sanitize-recover=all
