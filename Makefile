@@ -20,7 +20,7 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
               $(CC) -x c - -o /dev/null -lgsl -lgslcblas -lm >/dev/null 2>&1 && echo 1)
 GSL_LIBS = -lgsl -lgslcblas
 
-TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_float $(B)/firmware_estimator
+TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_hazard $(B)/test_float $(B)/firmware_estimator
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
@@ -48,6 +48,9 @@ $(B)/test_roots: tests/test_roots.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
 $(B)/test_model: tests/test_model.c tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
+
+$(B)/test_hazard: tests/test_hazard.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
 # the float build (GRANFLOW_REAL float) checked against the double build

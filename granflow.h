@@ -366,6 +366,84 @@ GFDEF int gf_nu_from_pressure(gf_real y, gf_real *nu);
  *  0.64; NaN outside. */
 GFDEF gf_real gf_g12(gf_real nu);
 
+/* ------------------------------------------------------------------------ */
+/* Hazard interface: the model as a basal friction law, inverse problems,    */
+/* dimensional helpers                                                       */
+/* ------------------------------------------------------------------------ */
+
+/** Basal friction coefficient mu_b = tan(alpha) of the steady flow of depth
+ *  h (grain diameters) and depth-averaged velocity ubar (units sqrt(g d)),
+ *  for depth-averaged (Savage-Hutter) codes.  Defined for every h > 0 and
+ *  ubar >= 0, continuous in both and non-decreasing in ubar (strictly
+ *  increasing where flows exist; to within the 8 eps tolerance of the
+ *  inversion in alpha).  Regimes (see README "Friction law"):
+ *   - the model's range (h > h_min(alpha), alpha_min < alpha < alpha_max):
+ *     the exact inverse of gf_flow_solve's ubar in alpha;
+ *   - ubar = 0: static friction tan(alpha_s), h_stop(alpha_s) = h (Eq. 46
+ *     solved in closed form), between tan(alpha_min) and tan(alpha'_max);
+ *   - h_stop(alpha) < h <= h_min(alpha) [granflow extension]: ubar is
+ *     interpolated linearly in h between 0 at h_stop and the model's ubar
+ *     at h_min (the three-layer limit), which keeps it continuous and
+ *     increasing in alpha;
+ *   - ubar beyond the largest steady velocity [granflow extension]: mu_b
+ *     saturates at tan(alpha_max);
+ *   - h <= h_stop(alpha_max) (no steady flow below alpha_max)
+ *     [granflow extension]: mu_b = tan(alpha_s) for every ubar (capped at
+ *     tan(alpha'_max)).
+ *  Returns GF_OK; GF_EINVAL for an invalid material, NaN/inf, h <= 0 or
+ *  ubar < 0 (*mu_b NaN); GF_ENOCONV if the inversion fails (not observed). */
+GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu_b);
+
+/** The angle alpha of the steady three-layer flow of depth h and mean
+ *  velocity ubar (the model's range of gf_friction).  GF_OK; GF_ESHALLOW
+ *  when (h, ubar) lies in gf_friction's extensions (alpha is still set to
+ *  atan(gf_friction)); GF_EINVAL for bad input. */
+GFDEF int gf_alpha_from_flow(const gf_material *m, gf_real h, gf_real ubar, gf_real *alpha);
+
+/** The depth h of the steady flow at angle alpha with mean velocity ubar
+ *  (ubar increases with h).  GF_OK; GF_ESTOPS / GF_EACCEL for alpha outside
+ *  (alpha_min, alpha_max); GF_ESHALLOW when ubar is at or below the
+ *  three-layer minimum ubar(h_min) (*h = NaN); GF_EINVAL for bad input. */
+GFDEF int gf_depth_from_velocity(const gf_material *m, gf_real alpha, gf_real ubar, gf_real *h);
+
+/** As gf_depth_from_velocity, for a flow rate per unit width q = h ubar. */
+GFDEF int gf_depth_from_flow_rate(const gf_material *m, gf_real alpha, gf_real q, gf_real *h);
+
+/** Least-squares fit of (mu_E, e_eff) with a1 given to measured basal-flow
+ *  heights h_stop[i] at angles alpha[i] (radians, grain diameters),
+ *  2 <= n <= 64:
+ *  minimises sum (ln h_model - ln h_stop)^2 by Levenberg-Marquardt (at most
+ *  200 iterations) from the material whose alpha_min lies just below the
+ *  smallest alpha and whose alpha_max is 30 deg (or 1 deg above the largest
+ *  alpha).  *rms (may be NULL) is the root-mean-square of the residuals.
+ *  GF_OK; GF_EINVAL for bad input; GF_ENOCONV without convergence (out
+ *  holds the best material found). */
+GFDEF int gf_material_fit_h_stop(const gf_real *alpha, const gf_real *h_stop, int n, gf_real a1,
+                                 gf_material *out, gf_real *rms);
+
+/** Units for the dimensional helpers: grain diameter d [m], gravity g
+ *  [m/s^2], grain density rho_s [kg/m^3]. */
+typedef struct {
+    gf_real d, g, rho_s;
+} gf_units;
+
+/** A solved flow in SI units. */
+typedef struct {
+    gf_real h, h_stop, h_min, b, ell;     /**< [m]                           */
+    gf_real u_b, u_surface, ubar;         /**< [m/s]                         */
+    gf_real flow_rate;                    /**< int u dz [m^2/s]              */
+    gf_real mass_flux;                    /**< rho_s int nu u dz [kg/(m s)]  */
+} gf_flow_si;
+
+/** Converts a flow solved with GF_OK to SI units (the mass flux needs the
+ *  volume-fraction profile: it costs a gf_flow_mass_average).  GF_EINVAL
+ *  for a non-OK flow, NULL pointers or non-positive, non-finite units. */
+GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out);
+
+/** The model's velocity unit sqrt(g d) [m/s] (lengths scale by d); NaN for
+ *  NULL or non-positive, non-finite units. */
+GFDEF gf_real gf_velocity_scale(const gf_units *u);
+
 #ifdef __cplusplus
 }
 #endif
@@ -2272,7 +2350,15 @@ static int gf__flow_done(gf_flow *f, int st)
     return st;
 }
 
-GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flow *out)
+/* The solver behind gf_flow_solve.  mode 0: as documented there; mode 1:
+   the flow at h = h_min(alpha) itself (the limit of the three-layer
+   solution, core of zero thickness), whatever h is passed; mode 2: as 0
+   for h > h_min, as 1 otherwise, with the h asked for stored in
+   *shallow_h (else *shallow_h is left alone); with
+   fast != 0 it skips u_b, u_ell and u_surface (the basal quadrature), which
+   the depth average does not need. */
+static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h, int mode, int fast,
+                               gf_flow *out, gf_real *shallow_h)
 {
     gf__mat q;
     gf_real t, sa, x_ell, th, dth, mod, target, X, xb, delta, j0X, y0X, m1b, K, sb, c4;
@@ -2334,6 +2420,13 @@ GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flo
     if (st != GF_OK) return gf__flow_done(out, GF_ENOCONV);
     out->h_min = X / out->m;
 
+    if (mode == 1 || (mode == 2 && h <= out->h_min)) {
+        if (mode == 2) { /* gf_friction's extension below h_min: h_stop, h_min, ubar(h_min) */
+            *shallow_h = h;
+            mode = 1;
+        }
+        out->h = h = out->h_min;
+    }
     if (h <= out->h_stop) return gf__flow_done(out, GF_ESTOPS);
 
     /* basal layer, Sec. VI: (51) as theta_1(x_b) = theta_0(m h) - pi: the
@@ -2365,7 +2458,8 @@ GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flo
         delta = X - xb;
     }
     out->b = delta / out->m;
-    if (h <= out->h_min) return gf__flow_done(out, GF_ESHALLOW);
+    if (mode == 1) xb = out->m * out->ell; /* h - b = ell exactly at h_min */
+    else if (h <= out->h_min) return gf__flow_done(out, GF_ESHALLOW);
 
     /* (49)-(50) without 0/0: w1 = K Y0(X), w2 = -K J0(X), where the
        denominator of (49) equals 2 M0(X) / (pi x_b M1(x_b)) at the root of
@@ -2381,10 +2475,12 @@ GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flo
 
     /* velocities: du/ds = -(4/a1) Xi w (20); u = 0 at the base */
     c4 = GF__K(4.0) / q.a1;
-    out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb, delta);
-    out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) *
-                                (sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell)); /* (28) */
-    out->u_surface = out->u_ell + c4 * t * out->w_surf / out->k * gf__int_i0(GF__LAMBDA0);
+    if (!fast) {
+        out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb, delta);
+        out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) *
+                                    (sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell)); /* (28) */
+        out->u_surface = out->u_ell + c4 * t * out->w_surf / out->k * gf__int_i0(GF__LAMBDA0);
+    }
     /* h ubar = int_0^h s |du/ds| ds (by parts), each layer in closed form:
        surface int s I0(ks) = s I1(ks)/k; core int s^{3/2} = (2/5) s^{5/2};
        basal int s w = 2 K / (pi m^2) (the (h-b) terms cancel by (51), the
@@ -2398,6 +2494,11 @@ GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flo
     out->beta = out->ubar / GF__SQRT(h) / (h / out->h_stop);
     out->flux_error_basal = GF__A2 / (GF__K(2.0) * q.a3) / (sb * sb); /* (35) at z = b */
     return gf__flow_done(out, GF_OK);
+}
+
+GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flow *out)
+{
+    return gf__flow_solve_impl(mat, alpha, h, 0, 0, out, 0);
 }
 
 /* X - x = m h - m (h - z) = m z, formed without cancellation */
@@ -2561,6 +2662,359 @@ GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
     return gf__finite(*u_mass) ? GF_OK : GF_EINVAL;
 }
 
+
+/* ======================================================================== */
+/* Hazard interface                                                          */
+/* ======================================================================== */
+
+/* tan(alpha_s) with h_stop(alpha_s) = h: Eq. (46) with m^2 from (45) in the
+   form c (1 - t_min/t), c = (a3/2a2)(4 mu^2 + A)/(4 mu^2), solved for t;
+   +inf when h is below every h_stop (m^2 would exceed c) */
+static gf_real gf__tan_static(const gf__mat *q, gf_real h)
+{
+    gf_real mu2 = q->mu * q->mu, c = q->a3 / (GF__K(2.0) * GF__A2) * (GF__K(4.0) * mu2 + q->A) / (GF__K(4.0) * mu2);
+    gf_real M = (GF__J01 / h) * (GF__J01 / h);
+    if (!(M < c)) return GF__HUGE;
+    return q->tan_min / (GF__K(1.0) - M / c);
+}
+
+/* The extended mean velocity V(alpha; h) of gf_friction: the model's ubar
+   for h > h_min(alpha), else ubar(alpha, h_min) (h - h_stop)/(h_min - h_stop),
+   which is continuous at h_min, 0 at h_stop and negative below (so that
+   V - ubar changes sign across alpha_s for the root finder). */
+typedef struct {
+    const gf_material *mat;
+    gf_real h, ubar;
+    int bad;
+} gf__fric_ctx;
+
+static gf_real gf__vext(const gf_material *mat, gf_real alpha, gf_real h, int *bad)
+{
+    gf_flow f;
+    gf_real hs = -GF__K(1.0);
+    int st = gf__flow_solve_impl(mat, alpha, h, 2, 1, &f, &hs);
+    if (st == GF_OK) {
+        if (hs < GF__K(0.0)) return f.ubar;                              /* h > h_min */
+        return f.ubar * (hs - f.h_stop) / (f.h_min - f.h_stop);          /* extension */
+    }
+    *bad = 1;
+    return GF__NAN;
+}
+
+static gf_real gf__fric_fn(gf_real alpha, void *ctx)
+{
+    gf__fric_ctx *c = (gf__fric_ctx *)ctx;
+    return gf__vext(c->mat, alpha, c->h, &c->bad) - c->ubar;
+}
+
+GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu_b)
+{
+    gf__mat q;
+    gf__fric_ctx c;
+    gf_root_result r;
+    gf_real ts, as, lo, hi = GF__K(0.0), vhi = GF__K(0.0);
+    int st, k;
+    if (!mu_b) return GF_EINVAL;
+    *mu_b = GF__NAN;
+    st = gf__mat_init(m, &q);
+    if (st != GF_OK) return st;
+    if (!(h > GF__K(0.0) && h <= GF__RMAX && ubar >= GF__K(0.0) && ubar <= GF__RMAX)) return GF_EINVAL;
+    ts = gf__tan_static(&q, h);
+    if (!(ts < q.tan_max)) {
+        /* thinner than h_stop(alpha_max): no steady flow at any angle below
+           alpha_max; the static friction for every ubar [extension] */
+        *mu_b = ts < q.tan_maxb ? ts : q.tan_maxb;
+        return GF_OK;
+    }
+    if (ubar == GF__K(0.0)) {
+        *mu_b = ts;
+        return GF_OK;
+    }
+    as = GF__ATAN(ts);
+    c.mat = m;
+    c.h = h;
+    c.ubar = ubar;
+    c.bad = 0;
+    /* bracket: V(alpha_s) = 0 < ubar (V < 0 below alpha_s, where h < h_stop);
+       alpha_s is rounded, so step down from it until V < ubar; then halve
+       the distance to alpha_max until V exceeds ubar (V -> inf there);
+       otherwise saturate [extension] */
+    lo = as;
+    for (k = 0; k < 60; k++) {
+        gf_real vlo = gf__vext(m, lo, h, &c.bad);
+        if (c.bad) return GF_ENOCONV;
+        if (vlo < ubar) break;
+        lo = as - (as - q.alpha_min) * GF__POW(GF__K(2.0), (gf_real)(k - 59));
+    }
+    for (k = 1; k <= 60; k++) {
+        hi = q.alpha_max - (q.alpha_max - as) * GF__POW(GF__K(2.0), (gf_real)(-k));
+        vhi = gf__vext(m, hi, h, &c.bad);
+        if (c.bad) break; /* hi rounds to alpha_max: no steady flow is that fast */
+        if (vhi >= ubar) break;
+        lo = hi;
+    }
+    if (c.bad || vhi < ubar) {
+        /* V grows without bound only at alpha_max itself (like
+           (alpha_max - alpha)^-1/2 for thin flows): saturate [extension] */
+        *mu_b = q.tan_max;
+        return GF_OK;
+    }
+    /* 8 eps on alpha: well inside the 1e-12 round trip on tan(alpha) */
+    st = gf_root_brent(gf__fric_fn, &c, lo, hi, GF__K(0.0), GF__K(8.0) * GF__EPS, 100, &r);
+    if (c.bad) return GF_ENOCONV;
+    if (st != GF_OK) return st;
+    *mu_b = GF__TAN(r.root);
+    return GF_OK;
+}
+
+GFDEF int gf_alpha_from_flow(const gf_material *m, gf_real h, gf_real ubar, gf_real *alpha)
+{
+    gf_real mu;
+    gf_flow f;
+    int st;
+    if (!alpha) return GF_EINVAL;
+    *alpha = GF__NAN;
+    st = gf_friction(m, h, ubar, &mu);
+    if (st != GF_OK) return st;
+    *alpha = GF__ATAN(mu);
+    st = gf_flow_solve(m, *alpha, h, &f);
+    return st == GF_OK ? GF_OK : GF_ESHALLOW;
+}
+
+typedef struct {
+    const gf_material *mat;
+    gf_real alpha, target;
+    int rate, bad;
+} gf__depth_ctx;
+
+static gf_real gf__depth_fn(gf_real lh, void *ctx)
+{
+    gf__depth_ctx *c = (gf__depth_ctx *)ctx;
+    gf_flow f;
+    gf_real h = GF__EXP(lh);
+    if (gf__flow_solve_impl(c->mat, c->alpha, h, 0, 1, &f, 0) != GF_OK) { c->bad = 1; return GF__NAN; }
+    return GF__LOG((c->rate ? f.flow_rate : f.ubar) / c->target);
+}
+
+static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, int rate, gf_real *h)
+{
+    gf_flow f;
+    gf__depth_ctx c;
+    gf_root_result r;
+    gf_real lo, hi, vlo;
+    int st, k;
+    if (!h) return GF_EINVAL;
+    *h = GF__NAN;
+    if (!(target > GF__K(0.0) && target <= GF__RMAX)) return GF_EINVAL;
+    st = gf__flow_solve_impl(m, alpha, GF__K(1.0), 1, 1, &f, 0); /* the flow at h_min */
+    if (st != GF_OK) return st == GF_ESHALLOW ? GF_ENOCONV : st;
+    vlo = rate ? f.flow_rate : f.ubar;
+    if (!(target > vlo)) return GF_ESHALLOW;
+    /* ubar ~ h^1.5, q ~ h^2.5 at depth: bracket in ln h */
+    lo = GF__LOG(f.h_min) + GF__K(4.0) * GF__EPS;
+    hi = lo + GF__LOG(target / vlo) / (rate ? GF__K(2.5) : GF__K(1.5)) + GF__K(1.0);
+    c.mat = m;
+    c.alpha = alpha;
+    c.target = target;
+    c.rate = rate;
+    c.bad = 0;
+    for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) hi += GF__K(1.0);
+    if (c.bad || k == 60) return GF_ENOCONV;
+    st = gf_root_brent(gf__depth_fn, &c, lo, hi, GF__K(0.0), GF__K(2.0) * GF__EPS, 100, &r);
+    if (c.bad) return GF_ENOCONV;
+    if (st != GF_OK) return st;
+    *h = GF__EXP(r.root);
+    return GF_OK;
+}
+
+GFDEF int gf_depth_from_velocity(const gf_material *m, gf_real alpha, gf_real ubar, gf_real *h)
+{
+    return gf__depth_from(m, alpha, ubar, 0, h);
+}
+
+GFDEF int gf_depth_from_flow_rate(const gf_material *m, gf_real alpha, gf_real q, gf_real *h)
+{
+    return gf__depth_from(m, alpha, q, 1, h);
+}
+
+/* residuals of the h_stop fit: r_i = ln h_model(alpha_i) - ln h_i; a point
+   at or below the model's alpha_min (h_model = inf) costs a fixed 20 */
+static int gf__fit_residuals(const gf_real *alpha, const gf_real *hs, int n, gf_real mu, gf_real e,
+                             gf_real a1, gf_real *r)
+{
+    gf_material m;
+    int i;
+    m.mu_e = mu;
+    m.e_eff = e;
+    m.a1 = a1;
+    if (gf_material_check(&m) != GF_OK) return GF_EINVAL;
+    for (i = 0; i < n; i++) {
+        gf_real hm;
+        int st = gf_h_stop(&m, alpha[i], &hm);
+        r[i] = st == GF_OK ? GF__LOG(hm / hs[i]) : GF__K(20.0);
+    }
+    return GF_OK;
+}
+
+#define GF__FIT_MAX 64 /* at most this many points (the work arrays live on the stack) */
+
+GFDEF int gf_material_fit_h_stop(const gf_real *alpha, const gf_real *h_stop, int n, gf_real a1,
+                                 gf_material *out, gf_real *rms)
+{
+    gf_real r[GF__FIT_MAX], r1[GF__FIT_MAX], r2[GF__FIT_MAX], p[2], lam = GF__K(1e-3), cost, amin, amax;
+    gf_material m0;
+    int i, it, st;
+    if (!out) return GF_EINVAL;
+    out->mu_e = out->e_eff = GF__NAN;
+    out->a1 = a1;
+    if (rms) *rms = GF__NAN;
+    if (!alpha || !h_stop || n < 2 || n > GF__FIT_MAX || !(a1 > GF__K(0.0) && a1 <= GF__RMAX)) return GF_EINVAL;
+    amin = GF__HALF_PI;
+    amax = GF__K(0.0);
+    for (i = 0; i < n; i++) {
+        if (!gf__alpha_ok(alpha[i]) || !(h_stop[i] > GF__K(0.0) && h_stop[i] <= GF__RMAX)) return GF_EINVAL;
+        if (alpha[i] < amin) amin = alpha[i];
+        if (alpha[i] > amax) amax = alpha[i];
+    }
+    /* start: alpha_min just below the data, alpha_max at 30 deg or above it */
+    {
+        gf_real a0 = amin * GF__K(0.98), a30 = GF__K(0.5235987755982988);
+        gf_real a_top = amax + GF__K(0.0174532925) > a30 ? amax + GF__K(0.0174532925) : a30;
+        if (gf_material_from_limits(a0, a_top, a1, &m0) != GF_OK) return GF_EINVAL;
+    }
+    p[0] = m0.mu_e;
+    p[1] = m0.e_eff;
+    if (gf__fit_residuals(alpha, h_stop, n, p[0], p[1], a1, r) != GF_OK) return GF_EINVAL;
+    cost = GF__K(0.0);
+    for (i = 0; i < n; i++) cost += r[i] * r[i];
+    for (it = 0; it < 200; it++) {
+        /* Jacobian by central differences (relative steps), 2x2 normal equations */
+        gf_real J[GF__FIT_MAX][2], JTJ[2][2] = {{0, 0}, {0, 0}}, JTr[2] = {0, 0}, dp[2], det, step[2], np[2], nc;
+        int j, ok = 1;
+        step[0] = p[0] * GF__K(1e-6);
+        step[1] = (GF__K(1.0) - p[1]) * GF__K(1e-6);
+        for (j = 0; j < 2 && ok; j++) {
+            gf_real pp[2], pm[2];
+            pp[0] = pm[0] = p[0];
+            pp[1] = pm[1] = p[1];
+            pp[j] += step[j];
+            pm[j] -= step[j];
+            if (gf__fit_residuals(alpha, h_stop, n, pp[0], pp[1], a1, r1) != GF_OK ||
+                gf__fit_residuals(alpha, h_stop, n, pm[0], pm[1], a1, r2) != GF_OK) {
+                ok = 0;
+                break;
+            }
+            for (i = 0; i < n; i++) J[i][j] = (r1[i] - r2[i]) / (GF__K(2.0) * step[j]);
+        }
+        if (!ok) break;
+        for (i = 0; i < n; i++) {
+            JTJ[0][0] += J[i][0] * J[i][0];
+            JTJ[0][1] += J[i][0] * J[i][1];
+            JTJ[1][1] += J[i][1] * J[i][1];
+            JTr[0] += J[i][0] * r[i];
+            JTr[1] += J[i][1] * r[i];
+        }
+        JTJ[1][0] = JTJ[0][1];
+        for (j = 0; j < 20; j++) {
+            /* Levenberg-Marquardt: (JTJ + lam diag) dp = -JTr */
+            gf_real a = JTJ[0][0] * (GF__K(1.0) + lam), b = JTJ[0][1], d = JTJ[1][1] * (GF__K(1.0) + lam);
+            det = a * d - b * b;
+            if (!(det != GF__K(0.0))) { lam *= GF__K(10.0); continue; }
+            dp[0] = -(d * JTr[0] - b * JTr[1]) / det;
+            dp[1] = -(a * JTr[1] - b * JTr[0]) / det;
+            np[0] = p[0] + dp[0];
+            np[1] = p[1] + dp[1];
+            if (gf__fit_residuals(alpha, h_stop, n, np[0], np[1], a1, r1) == GF_OK) {
+                nc = GF__K(0.0);
+                for (i = 0; i < n; i++) nc += r1[i] * r1[i];
+                if (nc < cost) {
+                    gf_real rel = (cost - nc) / (cost + GF__TRUE_MIN);
+                    p[0] = np[0];
+                    p[1] = np[1];
+                    for (i = 0; i < n; i++) r[i] = r1[i];
+                    cost = nc;
+                    lam *= GF__K(0.3);
+                    if (rel < GF__K(1e-14) || (GF__FABS(dp[0]) <= GF__K(1e-13) * p[0] && GF__FABS(dp[1]) <= GF__K(1e-13)))
+                        goto done;
+                    break;
+                }
+            }
+            lam *= GF__K(10.0);
+        }
+        if (j == 20) goto done; /* no step lowers the cost: a minimum to rounding */
+    }
+    st = GF_ENOCONV;
+    goto fill;
+done:
+    st = GF_OK;
+fill:
+    out->mu_e = p[0];
+    out->e_eff = p[1];
+    out->a1 = a1;
+    if (rms) *rms = GF__SQRT(cost / (gf_real)n);
+    return st;
+}
+
+GFDEF gf_real gf_velocity_scale(const gf_units *u)
+{
+    if (!u || !(u->d > GF__K(0.0) && u->d <= GF__RMAX && u->g > GF__K(0.0) && u->g <= GF__RMAX)) return GF__NAN;
+    return GF__SQRT(u->g * u->d);
+}
+
+GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
+{
+    gf_real v, d, um, nu_int = GF__K(0.0);
+    int st;
+    if (!out) return GF_EINVAL;
+    out->h = out->h_stop = out->h_min = out->b = out->ell = GF__NAN;
+    out->u_b = out->u_surface = out->ubar = out->flow_rate = out->mass_flux = GF__NAN;
+    v = gf_velocity_scale(u);
+    if (!f || f->status != GF_OK || !gf__finite(v) || !(u->rho_s > GF__K(0.0) && u->rho_s <= GF__RMAX))
+        return GF_EINVAL;
+    d = u->d;
+    out->h = f->h * d;
+    out->h_stop = f->h_stop * d;
+    out->h_min = f->h_min * d;
+    out->b = f->b * d;
+    out->ell = f->ell * d;
+    out->u_b = f->u_b * v;
+    out->u_surface = f->u_surface * v;
+    out->ubar = f->ubar * v;
+    out->flow_rate = f->flow_rate * v * d;
+    /* mass flux = rho_s int nu u dz = rho_s u_mass int nu dz */
+    st = gf_flow_mass_average(f, &um);
+    if (st != GF_OK) return st;
+    {
+        /* int nu dz: nu_core times the core, 32-point Gauss-Legendre in the
+           basal layer and (in sqrt(h - z)) in the surface layer */
+        int L, i;
+        gf_real edges[4];
+        edges[0] = GF__K(0.0);
+        edges[1] = f->b;
+        edges[2] = f->h - f->ell;
+        edges[3] = f->h;
+        for (L = 0; L < 3; L++) {
+            if (L == 1) { nu_int += f->nu_core * (edges[2] - edges[1]); continue; }
+            for (i = 0; i < 32; i++) {
+                gf_real x = i < 16 ? gf__gl32_x[i] : -gf__gl32_x[i - 16];
+                gf_real w = GF__K(0.5) * gf__gl32_w[i < 16 ? i : i - 16], z, tau;
+                gf_point p;
+                if (L == 2) { /* sqrt substitution at the free surface */
+                    tau = GF__K(0.5) * (GF__K(1.0) + x);
+                    z = edges[3] - (edges[3] - edges[2]) * tau * tau;
+                    w *= GF__K(2.0) * (edges[3] - edges[2]) * tau;
+                } else {
+                    z = GF__K(0.5) * (edges[0] + edges[1]) + GF__K(0.5) * (edges[1] - edges[0]) * x;
+                    w *= edges[1] - edges[0];
+                }
+                if (gf_flow_at(f, z, &p) != GF_OK) return GF_EINVAL;
+                nu_int += w * p.nu;
+            }
+        }
+    }
+    out->mass_flux = u->rho_s * um * nu_int * v * d;
+    return GF_OK;
+}
 
 #ifdef __cplusplus
 }
