@@ -96,15 +96,18 @@ SAN = clang -O1 -g -std=c99 -fsanitize=address,undefined -fno-sanitize-recover=a
 SAN_PROGS = $(patsubst $(B)/%,$(B)/san/%,$(TEST_PROGS))
 $(B)/san/%: tests/%.c tests/ref_double.c granflow.h | $(B)/.dir
 	@mkdir -p $(B)/san
-	$(SAN) -Itests -I. $< $(if $(filter test_float,$*),tests/ref_double.c,) -o $@ $(if $(filter test_gsl,$*),$(GSL_LIBS),) -lm
+	$(SAN) -Itests -I. $< $(if $(filter test_float,$*),tests/ref_double.c,) -o $@ $(if $(filter test_gsl test_model_gsl,$*),$(GSL_LIBS),) -lm
 $(B)/san/firmware_estimator: examples/firmware_estimator.c granflow.h | $(B)/.dir
 	@mkdir -p $(B)/san
 	$(SAN) -I. $< -o $@ -lm
 sanitize: $(SAN_PROGS)
 	@GF_HAVE_GSL=$(HAVE_GSL) sh tests/run.sh $(SAN_PROGS)
 
-valgrind: $(TEST_PROGS)
-	@for p in $(TEST_PROGS); do \
+# (the GSL/quad model reference is left out: 10 s natively, ~8 min under
+# memcheck; every library path it drives is also driven by test_model)
+VG_PROGS = $(filter-out $(B)/test_model_gsl,$(TEST_PROGS))
+valgrind: $(VG_PROGS)
+	@for p in $(VG_PROGS); do \
 	    valgrind -q --error-exitcode=99 --leak-check=full $$p > $$p.vg 2>&1 || \
 	        { echo "valgrind: $$p failed"; tail -20 $$p.vg; exit 1; }; \
 	    tail -n 1 $$p.vg; done; echo "valgrind: no errors"
