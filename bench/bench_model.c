@@ -33,7 +33,7 @@ int main(void)
     gf_material m;
     gf_limits L;
     unsigned long long s = 0x2545F4914F6CDD1Dull;
-    double best[5] = {1e30, 1e30, 1e30, 1e30, 1e30};
+    double best[6] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30};
     int i, rep;
     gf_material_from_limits(20.7 * deg, 32.8 * deg, GF_A1_THEORY, &m);
     gf_flow_limits(&m, &L);
@@ -87,6 +87,23 @@ int main(void)
             }
             best[3] = fmin(best[3], (now() - t0) / 64 * 1e9);
         }
+        {
+            /* gf_friction at the (h, ubar) of the same flows */
+            static double ub[NF];
+            int q;
+            for (q = 0; q < 64; q++) {
+                gf_flow f2;
+                gf_flow_solve(&m, as[q], hs[q], &f2);
+                ub[q] = f2.ubar;
+            }
+            t0 = now();
+            for (q = 0; q < 64; q++) {
+                double mu;
+                gf_friction(&m, hs[q], ub[q], &mu);
+                acc += mu;
+            }
+            best[5] = fmin(best[5], (now() - t0) / 64 * 1e9);
+        }
         sink = acc;
     }
     /* the reference: one pass over 32 of the flows (it is slow) */
@@ -109,6 +126,7 @@ int main(void)
     printf("| gf_h_stop | %.1f |\n", best[1]);
     printf("| gf_flow_at (one height) | %.0f |\n", best[2]);
     printf("| gf_flow_solve + gf_flow_mass_average | %.0f |\n", best[3]);
+    printf("| gf_friction (inverts ubar(alpha) at the flows' own (h, ubar)) | %.0f |\n", best[5]);
     printf("| GSL-quadrature reference, one flow (tests/model_ref.h) | %.0f |\n", best[4]);
     printf("\ngf_flow_solve is %.0fx faster than the GSL-quadrature reference.\n", best[4] / best[0]);
     return 0;
