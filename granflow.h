@@ -382,9 +382,9 @@ GFDEF gf_real gf_g12(gf_real nu);
  *   - ubar = 0: static friction tan(alpha_s), h_stop(alpha_s) = h (Eq. 46
  *     solved in closed form), between tan(alpha_min) and tan(alpha'_max);
  *   - h_stop(alpha) < h <= h_min(alpha) [granflow extension]: ubar is
- *     interpolated linearly in h between 0 at h_stop and the model's ubar
- *     at h_min (the three-layer limit), which keeps it continuous and
- *     increasing in alpha;
+ *     interpolated in h by a monotone cubic Hermite from 0 at h_stop to the
+ *     model's ubar at h_min (the three-layer limit), matching the model's
+ *     slope there, so mu_b is C^1 across h_min;
  *   - ubar beyond the largest steady velocity [granflow extension]: mu_b
  *     saturates at tan(alpha_max);
  *   - h <= h_stop(alpha_max) (no steady flow below alpha_max)
@@ -2350,19 +2350,95 @@ static int gf__flow_done(gf_flow *f, int st)
     return st;
 }
 
+/* gf_flow_solve from the basal layer on, for a depth h > h_stop whose
+   constants (core, surface, m, h_min) are in out; at_hmin: h is h_min and
+   h - b = ell exactly. */
+static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, int fast, gf_flow *out)
+{
+    gf__mat q = *qp;
+    gf_real th, dth, mod, target, X, xb, delta, j0X, y0X, m1b, K, sb, c4;
+    gf__basal bas;
+    int st;
+    /* basal layer, Sec. VI: (51) as theta_1(x_b) = theta_0(m h) - pi: the
+       turning point of w nearest the base; x_b -> 0 (b -> h) as h -> h_stop */
+    X = out->m * h;
+    if (X >= GF__K(4.0)) {
+        /* x_b = X - delta >= 2.2 here, and in terms of the phase functions
+           (51) reads delta = pi/2 - phi_0(X) + phi_1(X - delta): solved for
+           delta = m b directly (Newton, slope 1/(1 + F_1), |phi_1'| < 0.1),
+           so b keeps full relative precision however large h is */
+        gf_real F0X, phi0X, est, F1, phi1, dd;
+        int it;
+        gf__modphase(0, X, &F0X, &phi0X, &est);
+        delta = GF__HALF_PI - phi0X;
+        for (it = 0; it < 30; it++) {
+            gf__modphase(1, X - delta, &F1, &phi1, &est);
+            dd = -(delta - GF__HALF_PI + phi0X - phi1) * (GF__K(1.0) + F1);
+            delta += dd;
+            if (GF__FABS(dd) <= GF__K(4.0) * GF__EPS * delta) break;
+        }
+        if (it == 30) return gf__flow_done(out, GF_ENOCONV);
+        xb = X - delta;
+    } else {
+        gf__theta(0, X, &th, &dth, &mod);
+        target = th - GF__PI;
+        st = gf__theta_inverse(1, target, GF__K(0.0), X, target + GF__K(3.0) * GF__PIO4 > GF__K(0.0) &&
+                               target + GF__K(3.0) * GF__PIO4 < X ? target + GF__K(3.0) * GF__PIO4 : GF__K(0.5) * X, &xb);
+        if (st != GF_OK) return gf__flow_done(out, GF_ENOCONV);
+        delta = X - xb;
+    }
+    out->b = delta / out->m;
+    if (at_hmin) xb = out->m * out->ell; /* h - b = ell exactly at h_min */
+    else if (h <= out->h_min) return gf__flow_done(out, GF_ESHALLOW);
+
+    /* (49)-(50) without 0/0: w1 = K Y0(X), w2 = -K J0(X), where the
+       denominator of (49) equals 2 M0(X) / (pi x_b M1(x_b)) at the root of
+       (51) (Wronskian), so K = w_core sqrt(h - b) pi x_b M1(x_b) / (2 M0(X)) */
+    gf__basal_init(&bas, X);
+    j0X = bas.j0X;
+    y0X = bas.y0X;
+    gf__theta(1, xb, &th, &dth, &m1b);
+    sb = xb / out->m; /* h - b */
+    K = out->w_core * GF__SQRT(sb) * GF__PI * xb * m1b / (GF__K(2.0) * GF__SQRT(j0X * j0X + y0X * y0X));
+    out->w1 = K * y0X;
+    out->w2 = -K * j0X;
+
+    /* velocities: du/ds = -(4/a1) Xi w (20); u = 0 at the base */
+    c4 = GF__K(4.0) / q.a1;
+    if (!fast) {
+        out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb, delta);
+        out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) *
+                                    (sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell)); /* (28) */
+        out->u_surface = out->u_ell + c4 * t * out->w_surf / out->k * gf__int_i0(GF__LAMBDA0);
+    }
+    /* h ubar = int_0^h s |du/ds| ds (by parts), each layer in closed form:
+       surface int s I0(ks) = s I1(ks)/k; core int s^{3/2} = (2/5) s^{5/2};
+       basal int s w = 2 K / (pi m^2) (the (h-b) terms cancel by (51), the
+       rest is the Wronskian at m h) */
+    out->flow_rate = c4 * (t * out->w_surf * out->ell * gf_bessel_i1(GF__LAMBDA0) / out->k +
+                           out->xi_core * out->w_core * GF__K(0.4) *
+                               (sb * sb * GF__SQRT(sb) - out->ell * out->ell * GF__SQRT(out->ell)) +
+                           out->xi_b * GF__K(2.0) * K / (GF__PI * out->m * out->m));
+    out->ubar = out->flow_rate / h;
+    out->ubar_ratio = out->ubar / (h * GF__SQRT(h));
+    out->beta = out->ubar / GF__SQRT(h) / (h / out->h_stop);
+    out->flux_error_basal = GF__A2 / (GF__K(2.0) * q.a3) / (sb * sb); /* (35) at z = b */
+    return gf__flow_done(out, GF_OK);
+}
+
 /* The solver behind gf_flow_solve.  mode 0: as documented there; mode 1:
    the flow at h = h_min(alpha) itself (the limit of the three-layer
    solution, core of zero thickness), whatever h is passed; mode 2: as 0
    for h > h_min, as 1 otherwise, with the h asked for stored in
-   *shallow_h (else *shallow_h is left alone); with
+   *shallow_h (else *shallow_h is left alone); slope (may be NULL) gets
+   d ln ubar / d ln h of the flow solved (a forward difference); with
    fast != 0 it skips u_b, u_ell and u_surface (the basal quadrature), which
    the depth average does not need. */
 static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h, int mode, int fast,
-                               gf_flow *out, gf_real *shallow_h)
+                               gf_flow *out, gf_real *shallow_h, gf_real *slope)
 {
     gf__mat q;
-    gf_real t, sa, x_ell, th, dth, mod, target, X, xb, delta, j0X, y0X, m1b, K, sb, c4;
-    gf__basal bas;
+    gf_real t, sa, x_ell, th, dth, mod, target, X;
     int st, regime;
     if (!out) return GF_EINVAL;
     gf__flow_fill_nan(out);
@@ -2429,76 +2505,20 @@ static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h,
     }
     if (h <= out->h_stop) return gf__flow_done(out, GF_ESTOPS);
 
-    /* basal layer, Sec. VI: (51) as theta_1(x_b) = theta_0(m h) - pi: the
-       turning point of w nearest the base; x_b -> 0 (b -> h) as h -> h_stop */
-    X = out->m * h;
-    if (X >= GF__K(4.0)) {
-        /* x_b = X - delta >= 2.2 here, and in terms of the phase functions
-           (51) reads delta = pi/2 - phi_0(X) + phi_1(X - delta): solved for
-           delta = m b directly (Newton, slope 1/(1 + F_1), |phi_1'| < 0.1),
-           so b keeps full relative precision however large h is */
-        gf_real F0X, phi0X, est, F1, phi1, dd;
-        int it;
-        gf__modphase(0, X, &F0X, &phi0X, &est);
-        delta = GF__HALF_PI - phi0X;
-        for (it = 0; it < 30; it++) {
-            gf__modphase(1, X - delta, &F1, &phi1, &est);
-            dd = -(delta - GF__HALF_PI + phi0X - phi1) * (GF__K(1.0) + F1);
-            delta += dd;
-            if (GF__FABS(dd) <= GF__K(4.0) * GF__EPS * delta) break;
-        }
-        if (it == 30) return gf__flow_done(out, GF_ENOCONV);
-        xb = X - delta;
-    } else {
-        gf__theta(0, X, &th, &dth, &mod);
-        target = th - GF__PI;
-        st = gf__theta_inverse(1, target, GF__K(0.0), X, target + GF__K(3.0) * GF__PIO4 > GF__K(0.0) &&
-                               target + GF__K(3.0) * GF__PIO4 < X ? target + GF__K(3.0) * GF__PIO4 : GF__K(0.5) * X, &xb);
-        if (st != GF_OK) return gf__flow_done(out, GF_ENOCONV);
-        delta = X - xb;
+    st = gf__flow_tail(&q, t, h, mode == 1, fast, out);
+    if (st == GF_OK && slope && mode == 1) {
+        /* d ln ubar / d ln h at h (for gf_friction's C^1 extension): the
+           flow at h (1 + 1e-7) from the same constants */
+        gf_flow g = *out;
+        if (gf__flow_tail(&q, t, h * (GF__K(1.0) + GF__K(1e-7)), 0, 1, &g) == GF_OK)
+            *slope = (g.ubar - out->ubar) / (out->ubar * GF__K(1e-7));
     }
-    out->b = delta / out->m;
-    if (mode == 1) xb = out->m * out->ell; /* h - b = ell exactly at h_min */
-    else if (h <= out->h_min) return gf__flow_done(out, GF_ESHALLOW);
-
-    /* (49)-(50) without 0/0: w1 = K Y0(X), w2 = -K J0(X), where the
-       denominator of (49) equals 2 M0(X) / (pi x_b M1(x_b)) at the root of
-       (51) (Wronskian), so K = w_core sqrt(h - b) pi x_b M1(x_b) / (2 M0(X)) */
-    gf__basal_init(&bas, X);
-    j0X = bas.j0X;
-    y0X = bas.y0X;
-    gf__theta(1, xb, &th, &dth, &m1b);
-    sb = xb / out->m; /* h - b */
-    K = out->w_core * GF__SQRT(sb) * GF__PI * xb * m1b / (GF__K(2.0) * GF__SQRT(j0X * j0X + y0X * y0X));
-    out->w1 = K * y0X;
-    out->w2 = -K * j0X;
-
-    /* velocities: du/ds = -(4/a1) Xi w (20); u = 0 at the base */
-    c4 = GF__K(4.0) / q.a1;
-    if (!fast) {
-        out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb, delta);
-        out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) *
-                                    (sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell)); /* (28) */
-        out->u_surface = out->u_ell + c4 * t * out->w_surf / out->k * gf__int_i0(GF__LAMBDA0);
-    }
-    /* h ubar = int_0^h s |du/ds| ds (by parts), each layer in closed form:
-       surface int s I0(ks) = s I1(ks)/k; core int s^{3/2} = (2/5) s^{5/2};
-       basal int s w = 2 K / (pi m^2) (the (h-b) terms cancel by (51), the
-       rest is the Wronskian at m h) */
-    out->flow_rate = c4 * (t * out->w_surf * out->ell * gf_bessel_i1(GF__LAMBDA0) / out->k +
-                           out->xi_core * out->w_core * GF__K(0.4) *
-                               (sb * sb * GF__SQRT(sb) - out->ell * out->ell * GF__SQRT(out->ell)) +
-                           out->xi_b * GF__K(2.0) * K / (GF__PI * out->m * out->m));
-    out->ubar = out->flow_rate / h;
-    out->ubar_ratio = out->ubar / (h * GF__SQRT(h));
-    out->beta = out->ubar / GF__SQRT(h) / (h / out->h_stop);
-    out->flux_error_basal = GF__A2 / (GF__K(2.0) * q.a3) / (sb * sb); /* (35) at z = b */
-    return gf__flow_done(out, GF_OK);
+    return st;
 }
 
 GFDEF int gf_flow_solve(const gf_material *mat, gf_real alpha, gf_real h, gf_flow *out)
 {
-    return gf__flow_solve_impl(mat, alpha, h, 0, 0, out, 0);
+    return gf__flow_solve_impl(mat, alpha, h, 0, 0, out, 0, 0);
 }
 
 /* X - x = m h - m (h - z) = m z, formed without cancellation */
@@ -2691,14 +2711,26 @@ typedef struct {
 static gf_real gf__vext(const gf_material *mat, gf_real alpha, gf_real h, int *bad)
 {
     gf_flow f;
-    gf_real hs = -GF__K(1.0);
-    int st = gf__flow_solve_impl(mat, alpha, h, 2, 1, &f, &hs);
-    if (st == GF_OK) {
-        if (hs < GF__K(0.0)) return f.ubar;                              /* h > h_min */
-        return f.ubar * (hs - f.h_stop) / (f.h_min - f.h_stop);          /* extension */
+    gf_real hs = -GF__K(1.0), r, s1 = GF__K(1.0);
+    int st = gf__flow_solve_impl(mat, alpha, h, 2, 1, &f, &hs, &s1);
+    if (st != GF_OK) {
+        *bad = 1;
+        return GF__NAN;
     }
-    *bad = 1;
-    return GF__NAN;
+    if (hs < GF__K(0.0)) return f.ubar; /* h > h_min: the model */
+    /* extension on [h_stop, h_min]: V = ubar(h_min) H(r), r = (h - h_stop)/(h_min - h_stop),
+       H(r) = r + (1 - s1) r^2 (1 - r), the cubic Hermite with H(0) = 0,
+       H'(0) = 1, H(1) = 1 and H'(1) = s1, the model's slope
+       d ln ubar / d ln (h - h_stop) at h_min, so that V is C^1 across h_min.
+       H' = 1 + (1 - s1)(2r - 3r^2) >= 0 on [0, 1] exactly for 0 <= s1 <= 4:
+       s1 is clamped there.  Below h_stop (r < 0) V continues linearly and is
+       negative. */
+    r = (hs - f.h_stop) / (f.h_min - f.h_stop);
+    if (r <= GF__K(0.0)) return f.ubar * r;
+    s1 *= (f.h_min - f.h_stop) / f.h_min; /* d ln ubar / d ln h -> per (h - h_stop) */
+    if (!(s1 >= GF__K(0.0))) s1 = GF__K(0.0);
+    if (s1 > GF__K(4.0)) s1 = GF__K(4.0);
+    return f.ubar * (r + (GF__K(1.0) - s1) * r * r * (GF__K(1.0) - r));
 }
 
 static gf_real gf__fric_fn(gf_real alpha, void *ctx)
@@ -2792,7 +2824,7 @@ static gf_real gf__depth_fn(gf_real lh, void *ctx)
     gf__depth_ctx *c = (gf__depth_ctx *)ctx;
     gf_flow f;
     gf_real h = GF__EXP(lh);
-    if (gf__flow_solve_impl(c->mat, c->alpha, h, 0, 1, &f, 0) != GF_OK) { c->bad = 1; return GF__NAN; }
+    if (gf__flow_solve_impl(c->mat, c->alpha, h, 0, 1, &f, 0, 0) != GF_OK) { c->bad = 1; return GF__NAN; }
     return GF__LOG((c->rate ? f.flow_rate : f.ubar) / c->target);
 }
 
@@ -2806,7 +2838,7 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     if (!h) return GF_EINVAL;
     *h = GF__NAN;
     if (!(target > GF__K(0.0) && target <= GF__RMAX)) return GF_EINVAL;
-    st = gf__flow_solve_impl(m, alpha, GF__K(1.0), 1, 1, &f, 0); /* the flow at h_min */
+    st = gf__flow_solve_impl(m, alpha, GF__K(1.0), 1, 1, &f, 0, 0); /* the flow at h_min */
     if (st != GF_OK) return st == GF_ESHALLOW ? GF_ENOCONV : st;
     vlo = rate ? f.flow_rate : f.ubar;
     if (!(target > vlo)) return GF_ESHALLOW;

@@ -132,6 +132,22 @@ static void test_grid(void)
                  "continuity at h_min: %.17g %.17g (tan 25 = %.17g)", mu1, mu2, tan(25.0 * DEG));
     }
     {
+        /* C^1 across h_min (the extension's Hermite matches the model's
+           slope): one-sided slopes of mu(h) at fixed ubar agree */
+        gf_flow f, g;
+        double mu_m, mu_0, mu_p, d, sl, sr;
+        gf_flow_solve(&m, 25.0 * DEG, 1e9, &f);
+        gf_flow_solve(&m, 25.0 * DEG, f.h_min * (1.0 + 1e-12), &g);
+        d = 1e-4 * f.h_min;
+        gf_friction(&m, f.h_min - d, g.ubar, &mu_m);
+        gf_friction(&m, f.h_min, g.ubar, &mu_0);
+        gf_friction(&m, f.h_min + d, g.ubar, &mu_p);
+        sl = (mu_0 - mu_m) / d;
+        sr = (mu_p - mu_0) / d;
+        printf("  slopes of mu(h) at h_min(25 deg): %.6g below, %.6g above\n", sl, sr);
+        GF_CHECK(fabs(sl - sr) < 0.01 * fabs(sr), "C^1 across h_min: %.6g vs %.6g", sl, sr);
+    }
+    {
         double mu0, hs;
         gf_h_stop(&m, 25.0 * DEG, &hs);
         gf_friction(&m, hs, 0.0, &mu0);
