@@ -375,8 +375,8 @@ GFDEF gf_real gf_g12(gf_real nu);
  *  h (grain diameters) and depth-averaged velocity ubar (units sqrt(g d)),
  *  for depth-averaged (Savage-Hutter) codes.  Defined for every h > 0 and
  *  ubar >= 0, continuous in both and non-decreasing in ubar (strictly
- *  increasing where flows exist; to within the 8 eps tolerance of the
- *  inversion in alpha).  Regimes (see README "Friction law"):
+ *  increasing where flows exist; to within the 2e-14 relative tolerance of
+ *  the inversion in alpha).  Regimes (see README "Friction law"):
  *   - the model's range (h > h_min(alpha), alpha_min < alpha < alpha_max):
  *     the exact inverse of gf_flow_solve's ubar in alpha;
  *   - ubar = 0: static friction tan(alpha_s), h_stop(alpha_s) = h (Eq. 46
@@ -1780,16 +1780,25 @@ static void gf__root_fill(gf_root_result *out, gf_real x, gf_real fx, gf_real lo
  * ~ 4 log2(|b - a| / tol) steps without progress it bisects.
  * Tolerance per step: tol1 = abs_tol + rel_tol |b| + 2 eps |b| + DBL_TRUE_MIN,
  * so a zero tolerance still ends at full precision. */
+static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb, gf_real abs_tol,
+                     gf_real rel_tol, int max_iter, gf_root_result *out);
+
 GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
                         gf_real rel_tol, int max_iter, gf_root_result *out)
 {
-    gf_real fa, fb, fc, c, d, e;
-    int it = 0;
     if (!out) return GF_EINVAL;
     gf__root_fill(out, GF__NAN, GF__NAN, GF__NAN, GF__NAN, 0);
     if (!f || !gf__root_args_ok(a, b, abs_tol, rel_tol, max_iter)) return GF_EINVAL;
-    fa = f(a, ctx);
-    fb = f(b, ctx);
+    return gf__brent(f, ctx, a, b, f(a, ctx), f(b, ctx), abs_tol, rel_tol, max_iter, out);
+}
+
+/* Brent's method with f(a), f(b) already known (callers that bracketed
+   the root by evaluating the ends pass them in instead of paying twice) */
+static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb, gf_real abs_tol,
+                     gf_real rel_tol, int max_iter, gf_root_result *out)
+{
+    gf_real fc, c, d, e;
+    int it = 0;
     if (fa != fa || fb != fb) return GF_EINVAL;
     if (fa == GF__K(0.0)) { gf__root_fill(out, a, fa, a, a, 0); return GF_OK; }
     if (fb == GF__K(0.0)) { gf__root_fill(out, b, fb, b, b, 0); return GF_OK; }
@@ -2744,7 +2753,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
     gf__mat q;
     gf__fric_ctx c;
     gf_root_result r;
-    gf_real ts, as, lo, hi = GF__K(0.0), vhi = GF__K(0.0);
+    gf_real ts, as, lo, hi = GF__K(0.0), vhi = GF__K(0.0), vlo = GF__K(0.0);
     int st, k;
     if (!mu_b) return GF_EINVAL;
     *mu_b = GF__NAN;
@@ -2773,7 +2782,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
        otherwise saturate [extension] */
     lo = as;
     for (k = 0; k < 60; k++) {
-        gf_real vlo = gf__vext(m, lo, h, &c.bad);
+        vlo = gf__vext(m, lo, h, &c.bad);
         if (c.bad) return GF_ENOCONV;
         if (vlo < ubar) break;
         lo = as - (as - q.alpha_min) * GF__POW(GF__K(2.0), (gf_real)(k - 59));
@@ -2784,6 +2793,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
         if (c.bad) break; /* hi rounds to alpha_max: no steady flow is that fast */
         if (vhi >= ubar) break;
         lo = hi;
+        vlo = vhi;
     }
     if (c.bad || vhi < ubar) {
         /* V grows without bound only at alpha_max itself (like
@@ -2791,8 +2801,12 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
         *mu_b = q.tan_max;
         return GF_OK;
     }
-    /* 8 eps on alpha: well inside the 1e-12 round trip on tan(alpha) */
-    st = gf_root_brent(gf__fric_fn, &c, lo, hi, GF__K(0.0), GF__K(8.0) * GF__EPS, 100, &r);
+    /* the bracket to 2e-14 relative in alpha: d tan / tan = (1 + t^2) alpha / t
+       d alpha / alpha <= 1.4 x that on (0, pi/4], 20 times inside the 1e-12
+       round trip; the float build asks for 64 eps */
+    gf__root_fill(&r, GF__NAN, GF__NAN, GF__NAN, GF__NAN, 0);
+    st = gf__brent(gf__fric_fn, &c, lo, hi, vlo - ubar, vhi - ubar, GF__K(0.0),
+                   GF__FLOAT ? GF__K(64.0) * GF__EPS : GF__K(2e-14), 100, &r);
     if (c.bad) return GF_ENOCONV;
     if (st != GF_OK) return st;
     *mu_b = GF__TAN(r.root);

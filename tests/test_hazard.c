@@ -73,9 +73,9 @@ static void test_grid(void)
             double u = k == 0 ? 0.0 : 1e-4 * pow(1e8, (k - 1) / 239.0), mu;
             int st = gf_friction(&m, h, u, &mu);
             if (st != GF_OK || !isfinite(mu)) { nan++; continue; }
-            /* two inversions, each to 8 eps in alpha: d mu / mu <= 8 eps alpha (1 + t^2) / t
-               <= 2.1e-15 here, so 5e-15 between neighbours */
-            if (mu < prev * (1.0 - 5e-15)) {
+            /* two inversions, each to 2e-14 in alpha: d mu / mu <= 2e-14 alpha (1 + t^2) / t
+               <= 2.8e-14 here, so 6e-14 between neighbours */
+            if (mu < prev * (1.0 - 6e-14)) {
                 nonmono++; /* beyond the inversion's tolerance */
                 if (nonmono < 4) printf("  decreasing: h %.17g ubar %.17g: %.17g after %.17g\n", h, u, mu, prev);
             }
