@@ -20,20 +20,30 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
               $(CC) -x c - -o /dev/null -lgsl -lgslcblas -lm >/dev/null 2>&1 && echo 1)
 GSL_LIBS = -lgsl -lgslcblas
 
-TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_hazard $(B)/test_float $(B)/firmware_estimator
+TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_hazard $(B)/test_float $(B)/firmware_estimator \
+             $(B)/avalanche1d
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
 
-EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator
+EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator $(B)/avalanche1d
 
-.PHONY: all test bench strict regen check-generated clean run sanitize valgrind
+.PHONY: all test bench strict regen check-generated clean run sanitize valgrind avalanche-png
 
 all: $(EXAMPLES)
 
 # The main job: Pouliquen's system 1 through the model (Figs. 5-6 as a table)
 run: $(B)/pouliquen_system1
 	$(B)/pouliquen_system1
+
+# The 1-D avalanche (examples/avalanche1d.c) and its deposit as a PNG
+# (gnuplot is optional: without it the CSV is still written)
+avalanche-png: $(B)/avalanche1d
+	$(B)/avalanche1d $(B)/avalanche1d.csv
+	@if command -v gnuplot >/dev/null; then \
+	    gnuplot -e "csv='$(B)/avalanche1d.csv'; png='$(B)/avalanche1d.png'" examples/avalanche1d.gp && \
+	    echo "wrote $(B)/avalanche1d.png"; \
+	else echo "gnuplot not found: skipped the PNG (the data are in $(B)/avalanche1d.csv)"; fi
 
 $(B)/%: examples/%.c granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -I. $< -o $@ -lm

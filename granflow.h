@@ -2787,13 +2787,22 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
         if (vlo < ubar) break;
         lo = as - (as - q.alpha_min) * GF__POW(GF__K(2.0), (gf_real)(k - 59));
     }
-    for (k = 1; k <= 60; k++) {
-        hi = q.alpha_max - (q.alpha_max - as) * GF__POW(GF__K(2.0), (gf_real)(-k));
-        vhi = gf__vext(m, hi, h, &c.bad);
-        if (c.bad) break; /* hi rounds to alpha_max: no steady flow is that fast */
-        if (vhi >= ubar) break;
-        lo = hi;
-        vlo = vhi;
+    {
+        gf_real dist = GF__K(0.5) * (q.alpha_max - as); /* alpha_max - hi */
+        for (k = 1; k <= 60; k++) {
+            hi = q.alpha_max - dist;
+            vhi = gf__vext(m, hi, h, &c.bad);
+            if (c.bad) break; /* hi rounds to alpha_max: no steady flow is that fast */
+            if (vhi >= ubar) break;
+            lo = hi;
+            vlo = vhi;
+            /* V grows at least like (alpha_max - alpha)^-1/2 near alpha_max:
+               jump to where that law would reach 2 ubar, but at least halve */
+            {
+                gf_real ratio = vhi > GF__K(0.0) ? vhi / (GF__K(2.0) * ubar) : GF__K(0.5);
+                dist *= (ratio * ratio < GF__K(0.5)) ? ratio * ratio : GF__K(0.5);
+            }
+        }
     }
     if (c.bad || vhi < ubar) {
         /* V grows without bound only at alpha_max itself (like
