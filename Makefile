@@ -28,7 +28,7 @@ endif
 
 EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator $(B)/avalanche1d
 
-.PHONY: all test bench strict regen check-generated clean run sanitize valgrind avalanche-png
+.PHONY: all test bench strict regen check-generated clean run sanitize valgrind avalanche-png install uninstall
 
 all: $(EXAMPLES)
 
@@ -130,6 +130,22 @@ regen:
 
 check-generated:
 	$(PYTHON) tools/gen_coeffs.py --check granflow.h
+
+# make install PREFIX=/usr/local: the header and a pkg-config file
+# (pkg-config --cflags --libs granflow gives -I$(PREFIX)/include -lm)
+PREFIX ?= /usr/local
+DESTDIR ?=
+install:
+	install -d $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 granflow.h $(DESTDIR)$(PREFIX)/include/granflow.h
+	@printf 'prefix=%s\nincludedir=$${prefix}/include\n\nName: granflow\nDescription: %s\nVersion: %s\nCflags: -I$${includedir}\nLibs: -lm\n' \
+	    '$(PREFIX)' 'steady dense granular flows down bumpy inclines (Louge 2003), single header' \
+	    "$$(sed -n 's/^#define GRANFLOW_VERSION_STRING "\(.*\)"/\1/p' granflow.h)" \
+	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/granflow.pc
+	@echo "installed granflow.h and granflow.pc under $(DESTDIR)$(PREFIX)"
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/include/granflow.h $(DESTDIR)$(PREFIX)/lib/pkgconfig/granflow.pc
 
 clean:
 	rm -rf $(B)
