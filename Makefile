@@ -107,7 +107,7 @@ SAN_PROGS = $(patsubst $(B)/%,$(B)/san/%,$(TEST_PROGS))
 $(B)/san/%: tests/%.c tests/ref_double.c granflow.h | $(B)/.dir
 	@mkdir -p $(B)/san
 	$(SAN) -Itests -I. $< $(if $(filter test_float,$*),tests/ref_double.c,) -o $@ $(if $(filter test_gsl test_model_gsl,$*),$(GSL_LIBS),) -lm
-$(B)/san/firmware_estimator: examples/firmware_estimator.c granflow.h | $(B)/.dir
+$(B)/san/%: examples/%.c granflow.h | $(B)/.dir
 	@mkdir -p $(B)/san
 	$(SAN) -I. $< -o $@ -lm
 sanitize: $(SAN_PROGS)
