@@ -21,12 +21,12 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
 GSL_LIBS = -lgsl -lgslcblas
 
 TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_hazard $(B)/test_float $(B)/firmware_estimator \
-             $(B)/avalanche1d
+             $(B)/avalanche1d $(B)/test_cli
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
 
-EXAMPLES = $(B)/pouliquen_system1 $(B)/firmware_estimator $(B)/avalanche1d
+EXAMPLES = $(B)/granflow $(B)/pouliquen_system1 $(B)/firmware_estimator $(B)/avalanche1d
 
 .PHONY: all test bench strict regen check-generated clean run sanitize valgrind avalanche-png install uninstall
 
@@ -44,6 +44,14 @@ avalanche-png: $(B)/avalanche1d
 	    gnuplot -e "csv='$(B)/avalanche1d.csv'; png='$(B)/avalanche1d.png'" examples/avalanche1d.gp && \
 	    echo "wrote $(B)/avalanche1d.png"; \
 	else echo "gnuplot not found: skipped the PNG (the data are in $(B)/avalanche1d.csv)"; fi
+
+# the command-line tool (sources in examples/granflow_cli.c)
+$(B)/granflow: examples/granflow_cli.c granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -I. $< -o $@ -lm
+
+# tests/test_cli.sh drives build/granflow; tests/run.sh runs programs, so a wrapper
+$(B)/test_cli: tests/test_cli.sh $(B)/granflow
+	@printf '#!/bin/sh\nexec sh tests/test_cli.sh $(B)/granflow\n' > $@ && chmod +x $@
 
 $(B)/%: examples/%.c granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -I. $< -o $@ -lm
@@ -103,7 +111,7 @@ bench: $(B)/bench_bessel $(B)/bench_model
 
 # The test programs again under ASan + UBSan (clang), and under valgrind memcheck.
 SAN = clang -O1 -g -std=c99 -fsanitize=address,undefined -fno-sanitize-recover=all
-SAN_PROGS = $(patsubst $(B)/%,$(B)/san/%,$(TEST_PROGS))
+SAN_PROGS = $(patsubst $(B)/%,$(B)/san/%,$(filter-out $(B)/test_cli,$(TEST_PROGS)))
 $(B)/san/%: tests/%.c tests/ref_double.c granflow.h | $(B)/.dir
 	@mkdir -p $(B)/san
 	$(SAN) -Itests -I. $< $(if $(filter test_float,$*),tests/ref_double.c,) -o $@ $(if $(filter test_gsl test_model_gsl,$*),$(GSL_LIBS),) -lm
@@ -115,7 +123,7 @@ sanitize: $(SAN_PROGS)
 
 # (the GSL/quad model reference is left out: 10 s natively, ~8 min under
 # memcheck; every library path it drives is also driven by test_model)
-VG_PROGS = $(filter-out $(B)/test_model_gsl,$(TEST_PROGS))
+VG_PROGS = $(filter-out $(B)/test_model_gsl $(B)/test_cli,$(TEST_PROGS))
 valgrind: $(VG_PROGS)
 	@for p in $(VG_PROGS); do \
 	    valgrind -q --error-exitcode=99 --leak-check=full $$p > $$p.vg 2>&1 || \
