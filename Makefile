@@ -21,14 +21,14 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
 GSL_LIBS = -lgsl -lgslcblas
 
 TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_hazard $(B)/test_float $(B)/firmware_estimator \
-             $(B)/avalanche1d $(B)/test_cli
+             $(B)/avalanche1d $(B)/test_cli $(B)/test_figures
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
 
 EXAMPLES = $(B)/granflow $(B)/pouliquen_system1 $(B)/firmware_estimator $(B)/avalanche1d
 
-.PHONY: all test bench strict regen check-generated clean run sanitize valgrind avalanche-png install uninstall
+.PHONY: all test bench strict regen check-generated clean run sanitize valgrind avalanche-png install uninstall figures
 
 all: $(EXAMPLES)
 
@@ -44,6 +44,19 @@ avalanche-png: $(B)/avalanche1d
 	    gnuplot -e "csv='$(B)/avalanche1d.csv'; png='$(B)/avalanche1d.png'" examples/avalanche1d.gp && \
 	    echo "wrote $(B)/avalanche1d.png"; \
 	else echo "gnuplot not found: skipped the PNG (the data are in $(B)/avalanche1d.csv)"; fi
+
+# The paper's figures from the library: CSVs in docs/figures (checked against
+# the library by tests/test_figures.c), PNGs by gnuplot when it is installed
+FIGS = 3 4 5 6 7 8 9 12
+figures: $(B)/figures
+	$(B)/figures docs/figures
+	@if command -v gnuplot >/dev/null; then \
+	    for n in $(FIGS); do gnuplot -e "dir='docs/figures'" docs/figures/fig$$n.gp || exit 1; done; \
+	    echo "wrote docs/figures/fig{$(shell echo $(FIGS) | tr ' ' ',')}.png"; \
+	else echo "gnuplot not found: skipped the PNGs (the CSVs are in docs/figures)"; fi
+
+$(B)/test_figures: tests/test_figures.c tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
 # the command-line tool (sources in examples/granflow_cli.c)
 $(B)/granflow: examples/granflow_cli.c granflow.h | $(B)/.dir
