@@ -2639,7 +2639,9 @@ static gf_real gf__y_minus_yf(gf_real z, void *ctx)
            GF__NU_F * GF__NU_F * (GF__K(2.0) - GF__NU_F) / (GF__K(2.0) * om * om * om);
 }
 
-GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
+/* int nu u dz (*num) and int nu dz (*den) over the flow, by the pieces
+   described at gf_flow_mass_average */
+static int gf__mass_integrals(const gf_flow *f, gf_real *num_out, gf_real *den_out)
 {
     /* int nu u dz / int nu dz, layer by layer (nu jumps at the interfaces),
        each layer split where nu crosses nu_f (a kink of g12), the surface
@@ -2647,9 +2649,6 @@ GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
        then smooth and 32-point Gauss-Legendre reaches ~1e-15 */
     gf_real num = GF__K(0.0), den = GF__K(0.0), zb, zl, zc;
     int st;
-    if (!u_mass) return GF_EINVAL;
-    *u_mass = GF__NAN;
-    if (!f || f->status != GF_OK) return GF_EINVAL;
     zb = f->b;
     zl = f->h - f->ell;
     /* basal layer: y falls with z (w rises, s falls) from +inf at the base */
@@ -2687,6 +2686,20 @@ GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
     } else if ((st = gf__mass_segment(f, zl, f->h, 1, &num, &den)) != GF_OK) {
         return st;
     }
+    *num_out = num;
+    *den_out = den;
+    return GF_OK;
+}
+
+GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass)
+{
+    gf_real num, den;
+    int st;
+    if (!u_mass) return GF_EINVAL;
+    *u_mass = GF__NAN;
+    if (!f || f->status != GF_OK) return GF_EINVAL;
+    st = gf__mass_integrals(f, &num, &den);
+    if (st != GF_OK) return st;
     *u_mass = num / den;
     return gf__finite(*u_mass) ? GF_OK : GF_EINVAL;
 }
@@ -3018,7 +3031,7 @@ GFDEF gf_real gf_velocity_scale(const gf_units *u)
 
 GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
 {
-    gf_real v, d, um, nu_int = GF__K(0.0);
+    gf_real v, d, num, den;
     int st;
     if (!out) return GF_EINVAL;
     out->h = out->h_stop = out->h_min = out->b = out->ell = GF__NAN;
@@ -3036,38 +3049,10 @@ GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
     out->u_surface = f->u_surface * v;
     out->ubar = f->ubar * v;
     out->flow_rate = f->flow_rate * v * d;
-    /* mass flux = rho_s int nu u dz = rho_s u_mass int nu dz */
-    st = gf_flow_mass_average(f, &um);
+    /* mass flux = rho_s int nu u dz (the mass average's numerator) */
+    st = gf__mass_integrals(f, &num, &den);
     if (st != GF_OK) return st;
-    {
-        /* int nu dz: nu_core times the core, 32-point Gauss-Legendre in the
-           basal layer and (in sqrt(h - z)) in the surface layer */
-        int L, i;
-        gf_real edges[4];
-        edges[0] = GF__K(0.0);
-        edges[1] = f->b;
-        edges[2] = f->h - f->ell;
-        edges[3] = f->h;
-        for (L = 0; L < 3; L++) {
-            if (L == 1) { nu_int += f->nu_core * (edges[2] - edges[1]); continue; }
-            for (i = 0; i < 32; i++) {
-                gf_real x = i < 16 ? gf__gl32_x[i] : -gf__gl32_x[i - 16];
-                gf_real w = GF__K(0.5) * gf__gl32_w[i < 16 ? i : i - 16], z, tau;
-                gf_point p;
-                if (L == 2) { /* sqrt substitution at the free surface */
-                    tau = GF__K(0.5) * (GF__K(1.0) + x);
-                    z = edges[3] - (edges[3] - edges[2]) * tau * tau;
-                    w *= GF__K(2.0) * (edges[3] - edges[2]) * tau;
-                } else {
-                    z = GF__K(0.5) * (edges[0] + edges[1]) + GF__K(0.5) * (edges[1] - edges[0]) * x;
-                    w *= edges[1] - edges[0];
-                }
-                if (gf_flow_at(f, z, &p) != GF_OK) return GF_EINVAL;
-                nu_int += w * p.nu;
-            }
-        }
-    }
-    out->mass_flux = u->rho_s * um * nu_int * v * d;
+    out->mass_flux = u->rho_s * num * v * d;
     return GF_OK;
 }
 
