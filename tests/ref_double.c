@@ -35,14 +35,21 @@ int refd_material(double amin, double amax, double a1, double out[3])
     return st;
 }
 
-int refd_flow(const double mat[3], double alpha, double h, double out[REFD_NFIELDS])
+/* the material {mu_E, e_eff, a1} passed as three doubles */
+static gf_material material_of(const double mat[3])
 {
     gf_material m;
-    gf_flow f;
-    int st;
     m.mu_e = mat[0];
     m.e_eff = mat[1];
     m.a1 = mat[2];
+    return m;
+}
+
+int refd_flow(const double mat[3], double alpha, double h, double out[REFD_NFIELDS])
+{
+    gf_material m = material_of(mat);
+    gf_flow f;
+    int st;
     st = gf_flow_solve(&m, alpha, h, &f);
     out[0] = f.eta_core; out[1] = f.xi_core; out[2] = f.nu_core; out[3] = f.k; out[4] = f.ell;
     out[5] = f.m; out[6] = f.eta_b; out[7] = f.xi_b; out[8] = f.h_stop; out[9] = f.h_min;
@@ -53,13 +60,10 @@ int refd_flow(const double mat[3], double alpha, double h, double out[REFD_NFIEL
 
 int refd_point(const double mat[3], double alpha, double h, double z, double out[4])
 {
-    gf_material m;
+    gf_material m = material_of(mat);
     gf_flow f;
     gf_point p;
     int st;
-    m.mu_e = mat[0];
-    m.e_eff = mat[1];
-    m.a1 = mat[2];
     gf_flow_solve(&m, alpha, h, &f);
     st = gf_flow_at(&f, z, &p);
     out[0] = p.u; out[1] = p.w; out[2] = p.nu; out[3] = p.nu_smooth;
