@@ -21,10 +21,17 @@ HAVE_GSL := $(shell printf '#include <gsl/gsl_sf_bessel.h>\nint main(void){retur
 GSL_LIBS = -lgsl -lgslcblas
 
 TEST_PROGS = $(B)/test_ref $(B)/test_roots $(B)/test_model $(B)/test_hazard $(B)/test_float $(B)/firmware_estimator \
+             $(B)/test_contract $(B)/test_contract_float \
              $(B)/avalanche1d $(B)/test_cli $(B)/test_figures
 ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
+
+# fragments that add test programs and targets: property and thread tests
+# (tests/props.mk), the portability matrix (tests/matrix.mk), fuzzing (fuzz/fuzz.mk)
+include tests/props.mk
+include tests/matrix.mk
+include fuzz/fuzz.mk
 
 EXAMPLES = $(B)/granflow $(B)/pouliquen_system1 $(B)/firmware_estimator $(B)/avalanche1d
 
@@ -84,6 +91,13 @@ $(B)/test_model: tests/test_model.c tests/gf_test.h granflow.h | $(B)/.dir
 $(B)/test_hazard: tests/test_hazard.c tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
 
+# the bad-input contract (tests/contract.h), double and float builds; the
+# float one computes its checks in double on purpose (-Wno-double-promotion)
+$(B)/test_contract: tests/test_contract.c tests/contract.h tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Itests -I. $< -o $@ -lm
+$(B)/test_contract_float: tests/test_contract_float.c tests/test_contract.c tests/contract.h tests/gf_test.h granflow.h | $(B)/.dir
+	$(CC) $(CFLAGS) -Wno-double-promotion -Itests -I. $< -o $@ -lm
+
 # the float build (GRANFLOW_REAL float) checked against the double build
 $(B)/test_float: tests/test_float.c tests/ref_double.c tests/ref_double.h tests/gf_test.h granflow.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -I. tests/test_float.c tests/ref_double.c -o $@ -lm
@@ -123,7 +137,7 @@ bench: $(B)/bench_bessel $(B)/bench_model
 	$(B)/bench_model
 
 # The test programs again under ASan + UBSan (clang), and under valgrind memcheck.
-SAN = clang -O1 -g -std=c99 -fsanitize=address,undefined -fno-sanitize-recover=all
+SAN = clang -O1 -g -std=c99 -pthread -fsanitize=address,undefined -fno-sanitize-recover=all
 SAN_PROGS = $(patsubst $(B)/%,$(B)/san/%,$(filter-out $(B)/test_cli,$(TEST_PROGS)))
 $(B)/san/%: tests/%.c tests/ref_double.c granflow.h | $(B)/.dir
 	@mkdir -p $(B)/san

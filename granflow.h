@@ -25,6 +25,13 @@
  *                            (default) or float.  The float build uses float
  *                            arithmetic, float libm calls (sqrtf, ...) and its
  *                            own shorter tables only: for FPUs without double.
+ *   GRANFLOW_LOOP_HOOK(site, iterations, bound)
+ *                            a diagnostic: called with a string literal, the
+ *                            trip count and its bound wherever a loop that can
+ *                            end early ends (root searches, Newton iterations,
+ *                            brackets); empty by default.  tests/test_loops.c
+ *                            uses it to report the worst count over the fuzz
+ *                            corpus.  Every other loop has a fixed trip count.
  *
  * CONVENTIONS
  *   Names start with gf_ (functions, types) or GF_ (macros, status codes);
@@ -67,6 +74,10 @@
 #define GF__FLOAT 0
 #else
 #error "granflow: GRANFLOW_REAL must be float or double"
+#endif
+
+#ifndef GRANFLOW_LOOP_HOOK
+#define GRANFLOW_LOOP_HOOK(site, iterations, bound) ((void)0)
 #endif
 
 #ifdef GRANFLOW_STATIC
@@ -195,8 +206,13 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b
 /* Quadrature                                                                */
 /* ------------------------------------------------------------------------ */
 
+/** Most panels gf_quad_gauss_legendre accepts (2^20: 3.4e7 calls of f at
+ *  n = 32), so a garbage count cannot make one call run for minutes. */
+#define GF_QUAD_MAX_PANELS 1048576
+
 /** Gauss-Legendre quadrature of order n (n = 4, 8, 16 or 32) of f over
- *  [a, b], composite over `panels` equal panels (panels >= 1).  Exact for
+ *  [a, b], composite over `panels` equal panels (1 <= panels <=
+ *  GF_QUAD_MAX_PANELS).  Exact for
  *  polynomials of degree 2n - 1 on each panel; for f analytic in the Bernstein
  *  ellipse E_rho of each panel the error is <= 64 M rho^(-2n) / 15 (rho^2 - 1)
  *  times the panel length (M = max |f| on E_rho).  Returns GF_OK; GF_EINVAL
@@ -215,6 +231,19 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n
 
 /** a1 of Jenkins' dense kinetic theory, 8 (1 + pi/12) / (5 sqrt(pi)) (Eq. 11). */
 #define GF_A1_THEORY ((gf_real)1.1390305137971455)
+
+/** The material domain (gf_material_check): GF_MU_E_MIN <= mu_E <=
+ *  GF_MU_E_MAX, 0 < e_eff < 1, GF_A1_MIN <= a1 <= GF_A1_MAX.  Real grains
+ *  have mu_E ~ 0.1-1 and a1 ~ 1-2; outside these bounds the model's
+ *  constants under- or overflow, so the library refuses them. */
+#define GF_MU_E_MIN ((gf_real)1e-2)
+/** Deepest flow accepted (grain diameters): velocities grow like h^1.5 and
+ *  the flow rate like h^2.5, so this keeps every output finite, also in
+ *  the float build.  1e12 d is 1e9 m of 1 mm grains. */
+#define GF_H_MAX ((gf_real)1e12)
+#define GF_MU_E_MAX ((gf_real)1e2)
+#define GF_A1_MIN ((gf_real)1e-2)
+#define GF_A1_MAX ((gf_real)1e2)
 
 /** A granular material: internal friction mu_E (Eq. 8), effective
  *  restitution e_eff (Eq. 18) and the shear-stress constant a1 (Eq. 11). */
@@ -235,8 +264,8 @@ typedef struct {
 GFDEF int gf_material_from_limits(gf_real alpha_min, gf_real alpha_max, gf_real a1,
                                   gf_material *out);
 
-/** Checks a material: GF_OK when mu_E > 0, 0 < e_eff < 1, a1 > 0, all
- *  finite, and 2 mu_E < sqrt(a1 a3) (the branch of Eq. 25 the model uses;
+/** Checks a material: GF_OK when mu_E, e_eff, a1 lie in the material
+ *  domain above and 2 mu_E < sqrt(a1 a3) (the branch of Eq. 25 the model uses;
  *  true of every material from gf_material_from_limits); else GF_EINVAL. */
 GFDEF int gf_material_check(const gf_material *m);
 
@@ -326,7 +355,7 @@ typedef struct {
 
 /** Solves the flow of depth h (grain diameters) on an incline alpha (rad).
  *  Status, first match wins:
- *    GF_EINVAL   bad input (NaN, inf, h <= 0, alpha outside (0, pi/2), an
+ *    GF_EINVAL   bad input (NaN, inf, h <= 0 or > GF_H_MAX, alpha outside (0, pi/2), an
  *                invalid material, out == NULL): every output field NaN;
  *    GF_ESTOPS   alpha <= alpha_min: only the inputs are set;
  *    GF_EACCEL   alpha >= alpha_max: m, eta_b, xi_b and h_stop are set
@@ -342,7 +371,9 @@ GFDEF int gf_flow_solve(const gf_material *m, gf_real alpha, gf_real h, gf_flow 
 
 /** The profile at height z, 0 <= z <= h, of a flow solved with GF_OK.
  *  GF_EINVAL for NULL pointers, a flow whose status is not GF_OK, or z
- *  outside [0, h] (outputs NaN). */
+ *  outside [0, h] (outputs NaN, layer -1).  f must be as gf_flow_solve
+ *  left it: for a struct altered by the caller the outputs are only
+ *  guaranteed finite (else GF_EINVAL), not physical. */
 GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out);
 
 /** gf_flow_at for n heights z[0..n-1] into the caller's out[0..n-1]; stops
@@ -373,7 +404,7 @@ GFDEF gf_real gf_g12(gf_real nu);
 
 /** Basal friction coefficient mu_b = tan(alpha) of the steady flow of depth
  *  h (grain diameters) and depth-averaged velocity ubar (units sqrt(g d)),
- *  for depth-averaged (Savage-Hutter) codes.  Defined for every h > 0 and
+ *  for depth-averaged (Savage-Hutter) codes.  Defined for every 0 < h <= GF_H_MAX and
  *  ubar >= 0, continuous in both and non-decreasing in ubar (strictly
  *  increasing where flows exist; to within the 2e-14 relative tolerance of
  *  the inversion in alpha).  Regimes (see README "Friction law"):
@@ -390,7 +421,7 @@ GFDEF gf_real gf_g12(gf_real nu);
  *   - h <= h_stop(alpha_max) (no steady flow below alpha_max)
  *     [granflow extension]: mu_b = tan(alpha_s) for every ubar (capped at
  *     tan(alpha'_max)).
- *  Returns GF_OK; GF_EINVAL for an invalid material, NaN/inf, h <= 0 or
+ *  Returns GF_OK; GF_EINVAL for an invalid material, NaN/inf, h outside (0, GF_H_MAX] or
  *  ubar < 0 (*mu_b NaN); GF_ENOCONV if the inversion fails (not observed). */
 GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu_b);
 
@@ -403,7 +434,8 @@ GFDEF int gf_alpha_from_flow(const gf_material *m, gf_real h, gf_real ubar, gf_r
 /** The depth h of the steady flow at angle alpha with mean velocity ubar
  *  (ubar increases with h).  GF_OK; GF_ESTOPS / GF_EACCEL for alpha outside
  *  (alpha_min, alpha_max); GF_ESHALLOW when ubar is at or below the
- *  three-layer minimum ubar(h_min) (*h = NaN); GF_EINVAL for bad input. */
+ *  three-layer minimum ubar(h_min) (*h = NaN); GF_EINVAL for bad input
+ *  or when the flow would be deeper than GF_H_MAX. */
 GFDEF int gf_depth_from_velocity(const gf_material *m, gf_real alpha, gf_real ubar, gf_real *h);
 
 /** As gf_depth_from_velocity, for a flow rate per unit width q = h ubar. */
@@ -437,10 +469,12 @@ typedef struct {
 
 /** Converts a flow solved with GF_OK to SI units (the mass flux needs the
  *  volume-fraction profile: it costs a gf_flow_mass_average).  GF_EINVAL
- *  for a non-OK flow, NULL pointers or non-positive, non-finite units. */
+ *  (outputs NaN) for a non-OK flow, NULL pointers, non-positive or
+ *  non-finite units, or units so large that a result overflows. */
 GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out);
 
-/** The model's velocity unit sqrt(g d) [m/s] (lengths scale by d); NaN for
+/** The model's velocity unit sqrt(g d) [m/s] (lengths scale by d), as
+ *  sqrt(g) sqrt(d) (<= 1.5 ulp; finite for every finite g, d > 0); NaN for
  *  NULL or non-positive, non-finite units. */
 GFDEF gf_real gf_velocity_scale(const gf_units *u);
 
@@ -457,9 +491,26 @@ GFDEF gf_real gf_velocity_scale(const gf_units *u);
 #ifndef GRANFLOW_IMPLEMENTATION_DONE
 #define GRANFLOW_IMPLEMENTATION_DONE
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+
+/* Builds the implementation refuses (README "Guarantees").  The double-double
+   kernels (two_sum, two_prod, Cody-Waite reduction) are exact only when every
+   operation rounds to its type: excess precision (x87, FLT_EVAL_METHOD 2)
+   breaks them, as do value-changing optimisations: -ffast-math and
+   -ffinite-math-only remove the NaN and infinity checks the status contract
+   rests on, -fassociative-math folds (a + b) - a to b.  Only this
+   translation unit needs the flags: files that just include the header may
+   use any of them. */
+#if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0
+#error "granflow: excess precision (FLT_EVAL_METHOD != 0) breaks the library's error-free transformations; on 32-bit x86 compile the GRANFLOW_IMPLEMENTATION file with -msse2 -mfpmath=sse"
+#endif
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || \
+    defined(__ASSOCIATIVE_MATH__)
+#error "granflow: -ffast-math (or -ffinite-math-only, -fassociative-math) breaks the NaN checks and error-free transformations; compile the GRANFLOW_IMPLEMENTATION file without it"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
@@ -1636,6 +1687,7 @@ static gf_real gf__bessel_zero(int n, int s)
         x += dx;
         if (GF__FABS(dx) <= GF__K(1e-17) * x) break;
     }
+    GRANFLOW_LOOP_HOOK("bessel_zero", it < 12 ? it + 1 : it, 12);
     (void)F;
     return x;
 }
@@ -1794,8 +1846,8 @@ GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_to
 
 /* Brent's method with f(a), f(b) already known (callers that bracketed
    the root by evaluating the ends pass them in instead of paying twice) */
-static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb, gf_real abs_tol,
-                     gf_real rel_tol, int max_iter, gf_root_result *out)
+static int gf__brent_run(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb,
+                         gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
 {
     gf_real fc, c, d, e;
     int it = 0;
@@ -1846,14 +1898,22 @@ static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_re
     }
 }
 
+static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb, gf_real abs_tol,
+                     gf_real rel_tol, int max_iter, gf_root_result *out)
+{
+    int st = gf__brent_run(f, ctx, a, b, fa, fb, abs_tol, rel_tol, max_iter, out);
+    GRANFLOW_LOOP_HOOK("brent", out->iterations, max_iter);
+    return st;
+}
+
 /* Safeguarded Newton: the bracket [lo, hi] (f(lo) < 0 < f(hi)) always holds
  * the root; the Newton step is used only when it lands strictly inside and
  * is at most half the step before last (so |f| falls fast), otherwise the
  * bracket is bisected.  Each bisection halves the bracket, so at most
  * ~ 1100 + (steps that are Newton) evaluations are possible; max_iter caps
  * the total. */
-GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
-                         gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
+static int gf__newton_run(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
+                          gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
 {
     gf_real fa, fb, da, db, lo, hi, x, fx, dfx, dx, dx_old;
     int it = 0;
@@ -1918,6 +1978,14 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b
     }
 }
 
+GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
+                         gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
+{
+    int st = gf__newton_run(fdf, ctx, x0, a, b, abs_tol, rel_tol, max_iter, out);
+    if (out) GRANFLOW_LOOP_HOOK("newton", out->iterations, max_iter);
+    return st;
+}
+
 /* ------------------------------------------------------------------------ */
 /* Quadrature                                                                */
 /* ------------------------------------------------------------------------ */
@@ -1937,7 +2005,7 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n
     case 32: xs = gf__gl32_x; ws = gf__gl32_w; break;
     default: return GF_EINVAL;
     }
-    if (!f || panels < 1 || !gf__finite(a) || !gf__finite(b)) return GF_EINVAL;
+    if (!f || panels < 1 || panels > GF_QUAD_MAX_PANELS || !gf__finite(a) || !gf__finite(b)) return GF_EINVAL;
     half = n / 2;
     h = (b - a) / (gf_real)panels;
     for (p = 0; p < panels; p++) {
@@ -1993,7 +2061,9 @@ GFDEF int gf_nu_from_pressure(gf_real y, gf_real *nu)
     if (y > GF__RMAX) { *nu = GF__NU_C; return GF_OK; }
     if (y >= y_f) {
         gf_real K = GF__K(2.0) * om * om * om / ((GF__K(2.0) - GF__NU_F) * (GF__NU_C - GF__NU_F)), ky = K * y;
-        *nu = GF__K(2.0) * ky * GF__NU_C / (ky + GF__SQRT(ky * ky + GF__K(4.0) * ky * GF__NU_C));
+        /* the stable root 2 ky nu_c / (ky + sqrt(ky^2 + 4 ky nu_c)), divided
+           through by ky so that ky = inf (y near DBL_MAX) gives nu_c */
+        *nu = GF__K(2.0) * GF__NU_C / (GF__K(1.0) + GF__SQRT(GF__K(1.0) + GF__K(4.0) * GF__NU_C / ky));
         if (*nu >= GF__NU_C) *nu = GF__NU_C * (GF__K(1.0) - GF__EPS); /* y ~ DBL_MAX */
         return GF_OK;
     }
@@ -2024,7 +2094,11 @@ static int gf__mat_init(const gf_material *m, gf__mat *q)
     e = m->e_eff;
     a1 = m->a1;
     if (!(gf__finite(mu) && gf__finite(e) && gf__finite(a1))) return GF_EINVAL;
-    if (!(mu > GF__K(0.0) && e > GF__K(0.0) && e < GF__K(1.0) && a1 > GF__K(0.0))) return GF_EINVAL;
+    /* the domain the library is verified on (README "Guarantees"): beyond it
+       products like mu^2 under/overflow and the layer constants lose meaning */
+    if (!(mu >= GF_MU_E_MIN && mu <= GF_MU_E_MAX && e > GF__K(0.0) && e < GF__K(1.0) && a1 >= GF_A1_MIN &&
+          a1 <= GF_A1_MAX))
+        return GF_EINVAL;
     q->mu = mu;
     q->a1 = a1;
     q->a3 = gf__a3(e);
@@ -2365,7 +2439,7 @@ static int gf__flow_done(gf_flow *f, int st)
 static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, int fast, gf_flow *out)
 {
     gf__mat q = *qp;
-    gf_real th, dth, mod, target, X, xb, delta, j0X, y0X, m1b, K, sb, c4;
+    gf_real th, dth, mod, target, X, xb, delta, j0X, y0X, m1b, K, sb, c4, core15, core25;
     gf__basal bas;
     int st;
     /* basal layer, Sec. VI: (51) as theta_1(x_b) = theta_0(m h) - pi: the
@@ -2386,6 +2460,7 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
             delta += dd;
             if (GF__FABS(dd) <= GF__K(4.0) * GF__EPS * delta) break;
         }
+        GRANFLOW_LOOP_HOOK("basal_delta_newton", it < 30 ? it + 1 : it, 30);
         if (it == 30) return gf__flow_done(out, GF_ENOCONV);
         xb = X - delta;
     } else {
@@ -2399,6 +2474,12 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
     out->b = delta / out->m;
     if (at_hmin) xb = out->m * out->ell; /* h - b = ell exactly at h_min */
     else if (h <= out->h_min) return gf__flow_done(out, GF_ESHALLOW);
+    else if (xb < out->m * out->ell) {
+        /* h within rounding of h_min: the root of (51) is m ell to within its
+           conditioning; keep the layers from overlapping (b + ell <= h) */
+        xb = out->m * out->ell;
+        out->b = (X - xb) / out->m;
+    }
 
     /* (49)-(50) without 0/0: w1 = K Y0(X), w2 = -K J0(X), where the
        denominator of (49) equals 2 M0(X) / (pi x_b M1(x_b)) at the root of
@@ -2414,10 +2495,14 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
 
     /* velocities: du/ds = -(4/a1) Xi w (20); u = 0 at the base */
     c4 = GF__K(4.0) / q.a1;
+    /* the core's s^{3/2} and s^{5/2} between ell and h - b: h - b = xb / m
+       may round below ell at h_min, where the core has zero thickness */
+    core15 = sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell);
+    core25 = sb * sb * GF__SQRT(sb) - out->ell * out->ell * GF__SQRT(out->ell);
+    if (core15 < GF__K(0.0)) core15 = core25 = GF__K(0.0);
     if (!fast) {
         out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb, delta);
-        out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) *
-                                    (sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell)); /* (28) */
+        out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) * core15; /* (28) */
         out->u_surface = out->u_ell + c4 * t * out->w_surf / out->k * gf__int_i0(GF__LAMBDA0);
     }
     /* h ubar = int_0^h s |du/ds| ds (by parts), each layer in closed form:
@@ -2425,8 +2510,7 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
        basal int s w = 2 K / (pi m^2) (the (h-b) terms cancel by (51), the
        rest is the Wronskian at m h) */
     out->flow_rate = c4 * (t * out->w_surf * out->ell * gf_bessel_i1(GF__LAMBDA0) / out->k +
-                           out->xi_core * out->w_core * GF__K(0.4) *
-                               (sb * sb * GF__SQRT(sb) - out->ell * out->ell * GF__SQRT(out->ell)) +
+                           out->xi_core * out->w_core * GF__K(0.4) * core25 +
                            out->xi_b * GF__K(2.0) * K / (GF__PI * out->m * out->m));
     out->ubar = out->flow_rate / h;
     out->ubar_ratio = out->ubar / (h * GF__SQRT(h));
@@ -2456,7 +2540,7 @@ static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h,
     if (mat) out->material = *mat;
     else out->material.mu_e = out->material.e_eff = out->material.a1 = GF__NAN;
     st = gf__mat_init(mat, &q);
-    if (st != GF_OK || !gf__alpha_ok(alpha) || !(h > GF__K(0.0) && h <= GF__RMAX)) {
+    if (st != GF_OK || !gf__alpha_ok(alpha) || !(h > GF__K(0.0) && h <= GF_H_MAX)) {
         gf__flow_fill_nan(out);
         return gf__flow_done(out, GF_EINVAL);
     }
@@ -2482,7 +2566,9 @@ static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h,
     {
         gf_real r = q.tan_max, P, Q;
         P = q.mu / t - q.mu * q.mu / (GF__K(2.0) * r * r);
-        Q = q.mu / r * GF__SQRT(GF__K(1.0) - q.mu / t + q.mu * q.mu / (GF__K(4.0) * r * r));
+        /* the radicand 1 - mu/t + mu^2/(4 r^2) vanishes at alpha_min (t = tan_min,
+           Eq. 24): as (1 + 4 mu^2/A)(t - tan_min)/t it stays >= 0 next to it */
+        Q = q.mu / r * GF__SQRT((GF__K(1.0) + GF__K(4.0) * q.mu * q.mu / q.A) * (t - q.tan_min) / t);
         out->eta_core = q.mu * q.mu * (r - t) * (r + t) / (t * t * r * r * (P + Q));
     }
     out->xi_core = (GF__K(1.0) - out->eta_core) * t / (GF__K(1.0) - out->eta_core * t / q.mu);
@@ -2584,6 +2670,13 @@ GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
     }
     out->nu = out->layer == GF_LAYER_CORE ? f->nu_core : gf__nu_at(f, out->eta, s, out->w);
     out->nu_smooth = out->layer == GF_LAYER_CORE ? f->nu_core : gf__nu_at(f, f->eta_core, s, out->w);
+    /* a flow from gf_flow_solve never gets here with a non-finite value; a
+       struct altered by the caller might: then GF_EINVAL, never GF_OK + NaN */
+    if (!(gf__finite(out->u) && gf__finite(out->w) && gf__finite(out->nu) && gf__finite(out->nu_smooth))) {
+        out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
+        out->layer = -1;
+        return GF_EINVAL;
+    }
     return GF_OK;
 }
 
@@ -2677,8 +2770,10 @@ static int gf__mass_integrals(const gf_flow *f, gf_real *num_out, gf_real *den_o
        (y ~ s / I0(ks)^2 increases up to ks = lambda0) */
     if (gf__y_minus_yf(zl, (void *)f) > GF__K(0.0)) {
         gf_root_result r;
-        st = gf_root_brent(gf__y_minus_yf, (void *)f, zl, f->h * (GF__K(1.0) - GF__EPS), GF__K(0.0),
-                           GF__K(4.0) * GF__EPS, 200, &r);
+        /* y = 0 < y_f at the free surface itself; (an end h (1 - eps) was
+           not always above the crossing: s = h eps exceeds it for h >> ell
+           in the float build) */
+        st = gf_root_brent(gf__y_minus_yf, (void *)f, zl, f->h, GF__K(0.0), GF__K(4.0) * GF__EPS, 200, &r);
         if (st != GF_OK) return st;
         zc = r.root;
         if ((st = gf__mass_segment(f, zl, zc, 0, &num, &den)) != GF_OK) return st;
@@ -2772,7 +2867,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
     *mu_b = GF__NAN;
     st = gf__mat_init(m, &q);
     if (st != GF_OK) return st;
-    if (!(h > GF__K(0.0) && h <= GF__RMAX && ubar >= GF__K(0.0) && ubar <= GF__RMAX)) return GF_EINVAL;
+    if (!(h > GF__K(0.0) && h <= GF_H_MAX && ubar >= GF__K(0.0) && ubar <= GF__RMAX)) return GF_EINVAL;
     ts = gf__tan_static(&q, h);
     if (!(ts < q.tan_max)) {
         /* thinner than h_stop(alpha_max): no steady flow at any angle below
@@ -2800,6 +2895,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
         if (vlo < ubar) break;
         lo = as - (as - q.alpha_min) * GF__POW(GF__K(2.0), (gf_real)(k - 59));
     }
+    GRANFLOW_LOOP_HOOK("friction_bracket_lo", k < 60 ? k + 1 : k, 60);
     {
         gf_real dist = GF__K(0.5) * (q.alpha_max - as); /* alpha_max - hi */
         for (k = 1; k <= 60; k++) {
@@ -2816,6 +2912,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
                 dist *= (ratio * ratio < GF__K(0.5)) ? ratio * ratio : GF__K(0.5);
             }
         }
+        GRANFLOW_LOOP_HOOK("friction_bracket_hi", k <= 60 ? k : 60, 60);
     }
     if (c.bad || vhi < ubar) {
         /* V grows without bound only at alpha_max itself (like
@@ -2886,7 +2983,18 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     c.target = target;
     c.rate = rate;
     c.bad = 0;
-    for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) hi += GF__K(1.0);
+    {
+        /* flows deeper than GF_H_MAX are outside the domain: a target they
+           would need is out of range */
+        gf_real hi_max = GF__LOG(GF_H_MAX);
+        if (!(lo < hi_max)) return GF_EINVAL;
+        if (hi > hi_max) hi = hi_max;
+        for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) {
+            if (hi == hi_max) return c.bad ? GF_ENOCONV : GF_EINVAL;
+            hi = hi + GF__K(1.0) < hi_max ? hi + GF__K(1.0) : hi_max;
+        }
+        GRANFLOW_LOOP_HOOK("depth_bracket", k, 60);
+    }
     if (c.bad || k == 60) return GF_ENOCONV;
     st = gf_root_brent(gf__depth_fn, &c, lo, hi, GF__K(0.0), GF__K(2.0) * GF__EPS, 100, &r);
     if (c.bad) return GF_ENOCONV;
@@ -3016,6 +3124,7 @@ GFDEF int gf_material_fit_h_stop(const gf_real *alpha, const gf_real *h_stop, in
 done:
     st = GF_OK;
 fill:
+    GRANFLOW_LOOP_HOOK("fit_levenberg_marquardt", it < 200 ? it + 1 : it, 200);
     out->mu_e = p[0];
     out->e_eff = p[1];
     out->a1 = a1;
@@ -3026,7 +3135,7 @@ fill:
 GFDEF gf_real gf_velocity_scale(const gf_units *u)
 {
     if (!u || !(u->d > GF__K(0.0) && u->d <= GF__RMAX && u->g > GF__K(0.0) && u->g <= GF__RMAX)) return GF__NAN;
-    return GF__SQRT(u->g * u->d);
+    return GF__SQRT(u->g) * GF__SQRT(u->d); /* not sqrt(g d): that over/underflows for extreme units */
 }
 
 GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
@@ -3053,6 +3162,14 @@ GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
     st = gf__mass_integrals(f, &num, &den);
     if (st != GF_OK) return st;
     out->mass_flux = u->rho_s * num * v * d;
+    if (!(gf__finite(out->h) && gf__finite(out->h_stop) && gf__finite(out->h_min) && gf__finite(out->b) &&
+          gf__finite(out->ell) && gf__finite(out->u_surface) && gf__finite(out->ubar) &&
+          gf__finite(out->flow_rate) && gf__finite(out->mass_flux))) {
+        /* units so large that a result overflows: out of range, not GF_OK + inf */
+        out->h = out->h_stop = out->h_min = out->b = out->ell = GF__NAN;
+        out->u_b = out->u_surface = out->ubar = out->flow_rate = out->mass_flux = GF__NAN;
+        return GF_EINVAL;
+    }
     return GF_OK;
 }
 
