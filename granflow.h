@@ -43,6 +43,11 @@
  *   The implementation assumes IEEE-754 binary64 double with round-to-nearest
  *   and no excess precision (FLT_EVAL_METHOD 0, e.g. x86-64 SSE2, AArch64,
  *   ARM VFP); it uses error-free transformations that need exactly that.
+ *   The GRANFLOW_IMPLEMENTATION file therefore refuses to compile (#error)
+ *   with excess precision (32-bit x86 without -msse2 -mfpmath=sse) and with
+ *   -ffast-math, -ffinite-math-only or -fassociative-math; files that only
+ *   include the header may use any flags.  README "Guarantees" states the
+ *   bad-input contract every function keeps.
  *
  * LICENSE
  *   MIT (see LICENSE); (c) 2026 the granflow authors.
@@ -127,8 +132,9 @@ GFDEF const char *gf_strerror(int status);
  *   I0 I1:       <= 3 ulp on |x| <= 700 (measured <= 2.4 ulp up to the
  *                overflow thresholds 713.9869 for I0, 713.9876 for I1);
  *                scaled forms <= 3 ulp on |x| <= 1e6.
- * Special values: NaN -> NaN.  J0(+-inf) = J1(+-inf) = 0, J0 even, J1 odd.
- *   Y0(0) = Y1(0) = -inf, Y(x < 0) = NaN, Y(+inf) = 0.  I0 even, I1 odd;
+ * Special values: NaN -> NaN.  J0(+-inf) = 0, J1(+-inf) = +-0, J0 even, J1 odd.
+ *   Y0(0) = Y1(0) = -inf, Y(x < 0) = NaN, Y(+inf) = 0; Y1(x) ~ -2/(pi x)
+ *   overflows to -inf for 0 < x < 2/(pi DBL_MAX) = 3.5e-309.  I0 even, I1 odd;
  *   I0(x), |I1(x)| overflow to +inf past |x| = 713.9869 (I0), 713.9876 (I1);
  *   the scaled forms
  *   e^-|x| I(x) never overflow and tend to 0 as |x| -> inf.               */
@@ -364,12 +370,17 @@ typedef struct {
  *    GF_ESTOPS   h <= h_stop: core, surface and basal constants and h_stop,
  *                h_min are set, velocities NaN;
  *    GF_ESHALLOW h <= h_min: as above plus b (for h > h_stop);
- *    GF_OK       every field is finite.
+ *    GF_OK       every field is finite and physical (0 <= eta < 1,
+ *                0 < nu_core < 0.64, 0 < h_stop < h_min < h, 0 < b,
+ *                b + ell <= h, 0 <= u_b <= u_ell <= u_surface, ...:
+ *                tests/contract.h lists every clause).
  *  GF_ENOCONV is returned if an internal root search fails (not observed
  *  on the validation set). */
 GFDEF int gf_flow_solve(const gf_material *m, gf_real alpha, gf_real h, gf_flow *out);
 
-/** The profile at height z, 0 <= z <= h, of a flow solved with GF_OK.
+/** The profile at height z, 0 <= z <= h, of a flow solved with GF_OK:
+ *  on GF_OK 0 <= u <= u_surface, w >= 0, 0 <= eta < 1 and 0 <= nu < 0.64
+ *  (nu = 0.64 where w vanishes to rounding: at the base, Eq. 21's limit).
  *  GF_EINVAL for NULL pointers, a flow whose status is not GF_OK, or z
  *  outside [0, h] (outputs NaN, layer -1).  f must be as gf_flow_solve
  *  left it: for a struct altered by the caller the outputs are only
@@ -1596,13 +1607,13 @@ GFDEF gf_real gf_bessel_j0(gf_real x)
     return r;
 }
 
-/* J1: odd.  Special cases: NaN -> NaN, +-inf -> 0. */
+/* J1: odd.  Special cases: NaN -> NaN, +-inf -> +-0 (odd, as C's j1). */
 GFDEF gf_real gf_bessel_j1(gf_real x)
 {
     gf_real ax = GF__FABS(x), r;
     if (ax < GF__K(1.0)) return gf__j1_small(x);
     if (ax < GF__K(2.0)) r = gf__jy_mid(1, ax);
-    else if (!(ax <= GF__RMAX)) return ax == ax ? GF__K(0.0) : x + x;
+    else if (!(ax <= GF__RMAX)) return ax == ax ? (x < GF__K(0.0) ? -GF__K(0.0) : GF__K(0.0)) : x + x;
     else gf__jy_large(1, ax, &r, 0);
     return x < GF__K(0.0) ? -r : r;
 }
@@ -2519,6 +2530,36 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
     return gf__flow_done(out, GF_OK);
 }
 
+/* d ln ubar / d ln h of a solved flow, in closed form (gf_friction's C^1
+ * extension needs it at h_min; a difference quotient there had 1e-8 noise,
+ * enough to make the extended velocity non-monotone in alpha at the
+ * inversion tolerance).  With X = m h, x_b = m (h - b), P = J0 J1 + Y0 Y1
+ * and M_n^2 = J_n^2 + Y_n^2:
+ *   h ubar = c4 [const + Xi_core w_core (2/5)((h-b)^{5/2} - ell^{5/2}) + Xi_b 2K/(pi m^2)];
+ *   (51) theta_1(x_b) = theta_0(X) - pi with theta_n' = 2/(pi x M_n^2) gives
+ *   d x_b/dh = x_b M1(x_b)^2 / (h M0(X)^2), and d(h-b)/dh = (d x_b/dh)/m;
+ *   K = (pi/2) w_core sqrt(h-b) x_b M1(x_b)/M0(X), so with (M_n'/M_n) from
+ *   J0' = -J1, Y0' = -Y1, J1' = J0 - J1/x, Y1' = Y0 - Y1/x:
+ *   d ln K/dh = (d x_b/dh)(1/(2 x_b) + P(x_b)/M1^2) + m P(X)/M0(X)^2. */
+static gf_real gf__dlnubar_dlnh(const gf_flow *f)
+{
+    gf_real X = f->m * f->h, sb = f->h - f->b, xb = f->m * sb, j0, y0, j1, y1, m0sq, m1sq, PX, Pb;
+    gf_real dxb, dsb, K, dlnK, dq, c4 = GF__K(4.0) / f->material.a1;
+    gf_bessel_jy01(X, &j0, &y0, &j1, &y1);
+    m0sq = j0 * j0 + y0 * y0;
+    PX = j0 * j1 + y0 * y1;
+    K = GF__FABS(y0) >= GF__FABS(j0) ? f->w1 / y0 : -f->w2 / j0;
+    gf_bessel_jy01(xb, &j0, &y0, &j1, &y1);
+    m1sq = j1 * j1 + y1 * y1;
+    Pb = j0 * j1 + y0 * y1;
+    dxb = xb * m1sq / (f->h * m0sq);
+    dsb = dxb / f->m;
+    dlnK = dxb * (GF__K(0.5) / xb + Pb / m1sq) + f->m * PX / m0sq;
+    dq = c4 * (f->xi_core * f->w_core * sb * GF__SQRT(sb) * dsb +
+               f->xi_b * GF__K(2.0) * K / (GF__PI * f->m * f->m) * dlnK);
+    return f->h * dq / f->flow_rate - GF__K(1.0);
+}
+
 /* The solver behind gf_flow_solve.  mode 0: as documented there; mode 1:
    the flow at h = h_min(alpha) itself (the limit of the three-layer
    solution, core of zero thickness), whatever h is passed; mode 2: as 0
@@ -2601,13 +2642,7 @@ static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h,
     if (h <= out->h_stop) return gf__flow_done(out, GF_ESTOPS);
 
     st = gf__flow_tail(&q, t, h, mode == 1, fast, out);
-    if (st == GF_OK && slope && mode == 1) {
-        /* d ln ubar / d ln h at h (for gf_friction's C^1 extension): the
-           flow at h (1 + 1e-7) from the same constants */
-        gf_flow g = *out;
-        if (gf__flow_tail(&q, t, h * (GF__K(1.0) + GF__K(1e-7)), 0, 1, &g) == GF_OK)
-            *slope = (g.ubar - out->ubar) / (out->ubar * GF__K(1e-7));
-    }
+    if (st == GF_OK && slope && mode == 1) *slope = gf__dlnubar_dlnh(out);
     return st;
 }
 
