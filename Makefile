@@ -27,6 +27,8 @@ ifeq ($(HAVE_GSL),1)
 TEST_PROGS += $(B)/test_gsl $(B)/test_model_gsl
 endif
 
+.DEFAULT_GOAL := all
+
 # fragments that add test programs and targets: property and thread tests
 # (tests/props.mk), the portability matrix (tests/matrix.mk), fuzzing (fuzz/fuzz.mk)
 include tests/props.mk

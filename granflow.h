@@ -514,13 +514,21 @@ GFDEF gf_real gf_velocity_scale(const gf_units *u);
    -ffinite-math-only remove the NaN and infinity checks the status contract
    rests on, -fassociative-math folds (a + b) - a to b.  Only this
    translation unit needs the flags: files that just include the header may
-   use any of them. */
+   be compiled with any of them (but linking with -ffast-math adds
+   crtfastmath.o, which flushes subnormals to zero for the whole process:
+   results that are subnormal, e.g. J1(1e-310), then come out as 0). */
 #if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0
 #error "granflow: excess precision (FLT_EVAL_METHOD != 0) breaks the library's error-free transformations; on 32-bit x86 compile the GRANFLOW_IMPLEMENTATION file with -msse2 -mfpmath=sse"
 #endif
 #if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || \
     defined(__ASSOCIATIVE_MATH__)
 #error "granflow: -ffast-math (or -ffinite-math-only, -fassociative-math) breaks the NaN checks and error-free transformations; compile the GRANFLOW_IMPLEMENTATION file without it"
+#endif
+/* clang announces -fassociative-math and -funsafe-math-optimizations by no
+   macro: keep its floating-point semantics precise in the implementation
+   whatever the flags (no effect on a default build: bit-identical) */
+#if defined(__clang__)
+#pragma float_control(precise, on, push)
 #endif
 
 #ifdef __cplusplus
@@ -3207,6 +3215,10 @@ GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
     }
     return GF_OK;
 }
+
+#if defined(__clang__)
+#pragma float_control(pop)
+#endif
 
 #ifdef __cplusplus
 }

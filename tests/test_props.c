@@ -96,7 +96,7 @@ static rng_t rng_case(int p, long i)
     return r;
 }
 
-static double rnd(rng_t *r) { return (double)(splitmix64(&r->s) >> 11) * 0x1p-53; } /* [0, 1) */
+static double rnd(rng_t *r) { return (double)(splitmix64(&r->s) >> 11) * (1.0 / 9007199254740992.0); } /* [0, 1), 2^-53 */
 static double rnd_uniform(rng_t *r, double a, double b) { return a + (b - a) * rnd(r); }
 static double rnd_log(rng_t *r, double a, double b) { return exp(log(a) + (log(b) - log(a)) * rnd(r)); }
 

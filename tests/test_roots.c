@@ -9,7 +9,7 @@
 
 #include "gf_test.h"
 
-#define U53 0x1p-53 /* unit roundoff */
+#define U53 (DBL_EPSILON / 2.0) /* unit roundoff (no hex literal: the matrix builds this as C++11) */
 /* INFINITY and NAN are float; as double they do not trip -Wdouble-promotion */
 #define D_INF ((double)INFINITY)
 #define D_NAN ((double)NAN)
@@ -386,7 +386,7 @@ static void test_root_edges(int nw)
             }
             if (!nw && st == GF_OK &&
                 !(r.f_root == 0.0 ||
-                  r.hi - r.lo <= 4.0 * DBL_EPSILON * fabs(r.root) + 2.0 * 0x1p-1074))
+                  r.hi - r.lo <= 4.0 * DBL_EPSILON * fabs(r.root) + 2.0 * 4.9406564584124654e-324))
                 ok2 = 0;
         }
         GF_CHECK(ok, "%s: abs_tol = rel_tol = 0 must terminate within max_iter at full precision",
