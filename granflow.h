@@ -29,9 +29,10 @@
  *                            a diagnostic: called with a string literal, the
  *                            trip count and its bound wherever a loop that can
  *                            end early ends (root searches, Newton iterations,
- *                            brackets); empty by default.  tests/test_loops.c
- *                            uses it to report the worst count over the fuzz
- *                            corpus.  Every other loop has a fixed trip count.
+ *                            brackets); empty by default.  fuzz/replay.c
+ *                            (build/test_loops) uses it to report the worst
+ *                            count over the fuzz corpora.  Every other loop
+ *                            has a fixed trip count.
  *
  * CONVENTIONS
  *   Names start with gf_ (functions, types) or GF_ (macros, status codes);
@@ -187,8 +188,8 @@ typedef struct {
  *  to bisection whenever interpolation does not shrink the bracket fast
  *  enough, so it never needs more than about (log2((b - a)/tol))^2 calls;
  *  on smooth functions it needs a handful (see README).
- *  Returns GF_OK; GF_EINVAL for a NaN/inf end point or tolerance, a
- *  negative tolerance, a, b not bracketing a root, f returning NaN,
+ *  Returns GF_OK; GF_EINVAL for a NaN/inf end point or tolerance, b - a
+ *  beyond the largest double, a negative tolerance, a, b not bracketing a root, f returning NaN,
  *  max_iter < 1 or out == NULL; GF_ENOCONV when max_iter calls did not
  *  reach the tolerance (out holds the best bracket so far). */
 GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
@@ -222,8 +223,10 @@ GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b
  *  polynomials of degree 2n - 1 on each panel; for f analytic in the Bernstein
  *  ellipse E_rho of each panel the error is <= 64 M rho^(-2n) / 15 (rho^2 - 1)
  *  times the panel length (M = max |f| on E_rho).  Returns GF_OK; GF_EINVAL
- *  for another n, panels < 1, NaN/inf a or b, result == NULL, or f returning
- *  NaN/inf (then *result is NaN).  a > b is allowed (the sign flips). */
+ *  for another n, panels outside [1, GF_QUAD_MAX_PANELS], NaN/inf a or b,
+ *  b - a beyond the largest double, result == NULL, or f returning NaN/inf
+ *  or values whose sum overflows (then *result is NaN).  a > b is allowed
+ *  (the sign flips). */
 GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n,
                                  int panels, gf_real *result);
 
@@ -364,7 +367,8 @@ typedef struct {
  *    GF_EINVAL   bad input (NaN, inf, h <= 0 or > GF_H_MAX, alpha outside (0, pi/2), an
  *                invalid material, out == NULL): every output field NaN;
  *    GF_ESTOPS   alpha <= alpha_min: only the inputs are set;
- *    GF_EACCEL   alpha >= alpha_max: m, eta_b, xi_b and h_stop are set
+ *    GF_EACCEL   alpha >= alpha_max (or tan alpha rounds to tan alpha_max,
+ *                where k of Eq. 31 vanishes): m, eta_b, xi_b and h_stop are set
  *                where alpha <= alpha_max_basal (basal flows remain
  *                possible), the rest NaN;
  *    GF_ESTOPS   h <= h_stop: core, surface and basal constants and h_stop,
@@ -418,7 +422,11 @@ GFDEF gf_real gf_g12(gf_real nu);
  *  for depth-averaged (Savage-Hutter) codes.  Defined for every 0 < h <= GF_H_MAX and
  *  ubar >= 0, continuous in both and non-decreasing in ubar (strictly
  *  increasing where flows exist; to within the 2e-14 relative tolerance of
- *  the inversion in alpha).  Regimes (see README "Friction law"):
+ *  the inversion in alpha, and to within 1e-12, the model's own accuracy
+ *  next to h_min, where the angle found puts h at h_min(alpha): the seam
+ *  between the model and its shallow extension, where the two sides agree
+ *  only to that accuracy; fuzzing found a 1.9e-13 step there).  Regimes
+ *  (see README "Friction law"):
  *   - the model's range (h > h_min(alpha), alpha_min < alpha < alpha_max):
  *     the exact inverse of gf_flow_solve's ubar in alpha;
  *   - ubar = 0: static friction tan(alpha_s), h_stop(alpha_s) = h (Eq. 46
@@ -1688,7 +1696,8 @@ GFDEF int gf_bessel_jy01(gf_real x, gf_real *j0, gf_real *y0, gf_real *j1, gf_re
  * |phi' - approx| / (1 + phi') < 0.01 at the first zeros, and phi's
  * absolute error (< 3e-17) moves the root by < 0.1 ulp, so the returned
  * double is within 1 ulp (the final rounding of beta_hi + correction is
- * 0.5 ulp).  At most 12 iterations; 3 to 6 in practice. */
+ * 0.5 ulp).  At most 12 iterations; it stops when a step no longer moves
+ * x (3 to 6 in practice) or at 12 when x alternates between neighbours. */
 static gf_real gf__bessel_zero(int n, int s)
 {
     gf_real m, bh, bl, x, dx, F, phi, slope_c = n == 0 ? GF__K(0.125) : -GF__K(0.375);
@@ -1703,6 +1712,9 @@ static gf_real gf__bessel_zero(int n, int s)
         gf__modphase(n, x, &F, &phi, &phi_est);
         /* g(x) = x + phi(x) - beta, evaluated as (x - bh) - bl + phi */
         dx = -(((x - bh) - bl) + phi) / (GF__K(1.0) + slope_c / (x * x));
+        /* a step below half an ulp leaves x as it is, so every later
+           iteration would repeat this one: stop (same result) */
+        if (x + dx == x) break;
         x += dx;
         if (GF__FABS(dx) <= GF__K(1e-17) * x) break;
     }
@@ -1829,7 +1841,8 @@ static inline int gf__finite(gf_real x) { return x - x == GF__K(0.0); } /* false
 
 static int gf__root_args_ok(gf_real a, gf_real b, gf_real abs_tol, gf_real rel_tol, int max_iter)
 {
-    return gf__finite(a) && gf__finite(b) && gf__finite(abs_tol) && gf__finite(rel_tol) &&
+    /* b - a must be finite too: the bracket's width and mid-point are formed */
+    return gf__finite(a) && gf__finite(b) && gf__finite(b - a) && gf__finite(abs_tol) && gf__finite(rel_tol) &&
            abs_tol >= GF__K(0.0) && rel_tol >= GF__K(0.0) && max_iter >= 1;
 }
 
@@ -1885,7 +1898,9 @@ static int gf__brent_run(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, g
         gf__root_fill(out, b, fb, b, c, it);
         if (GF__FABS(m) <= tol1 || fb == GF__K(0.0)) return GF_OK;
         if (it >= max_iter) return GF_ENOCONV;
-        if (GF__FABS(e) >= tol1 && GF__FABS(fa) > GF__FABS(fb)) {
+        /* interpolate only through finite values (f may be +-inf at an end:
+           gf_friction's extended velocity is, past the limiting angles) */
+        if (GF__FABS(e) >= tol1 && GF__FABS(fa) > GF__FABS(fb) && gf__finite(fa) && gf__finite(fc)) {
             gf_real p, q, r, sr = fb / fa;
             if (a == c) { /* secant */
                 p = GF__K(2.0) * m * sr;
@@ -1947,7 +1962,7 @@ static int gf__newton_run(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real 
     if ((fa > GF__K(0.0)) == (fb > GF__K(0.0))) return GF_EINVAL;
     if (fa < GF__K(0.0)) { lo = a; hi = b; } else { lo = b; hi = a; }
     x = x0;
-    if (!((x > a && x < b) || (x > b && x < a))) x = GF__K(0.5) * (a + b);
+    if (!((x > a && x < b) || (x > b && x < a))) x = a + GF__K(0.5) * (b - a); /* a + b may overflow */
     dx_old = GF__FABS(b - a);
     dx = dx_old;
     fdf(x, ctx, &fx, &dfx);
@@ -2024,7 +2039,8 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n
     case 32: xs = gf__gl32_x; ws = gf__gl32_w; break;
     default: return GF_EINVAL;
     }
-    if (!f || panels < 1 || panels > GF_QUAD_MAX_PANELS || !gf__finite(a) || !gf__finite(b)) return GF_EINVAL;
+    if (!f || panels < 1 || panels > GF_QUAD_MAX_PANELS || !gf__finite(a) || !gf__finite(b) || !gf__finite(b - a))
+        return GF_EINVAL;
     half = n / 2;
     h = (b - a) / (gf_real)panels;
     for (p = 0; p < panels; p++) {
@@ -2132,6 +2148,9 @@ static int gf__mat_init(const gf_material *m, gf__mat *q)
     q->alpha_min = GF__ATAN(q->tan_min);
     q->alpha_max = GF__ATAN(q->tan_max);
     q->alpha_maxb = GF__ATAN(q->tan_maxb);
+    /* within ~1e-8 of 2 mu_E = sqrt(a1 a3) the three angles are equal to
+       rounding: no flows exist there, and callers rely on their order */
+    if (!(q->alpha_min < q->alpha_max && q->alpha_max < q->alpha_maxb)) return GF_EINVAL;
     return GF_OK;
 }
 
@@ -2680,6 +2699,9 @@ GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
     out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
     out->layer = -1;
     if (!f || f->status != GF_OK || !(z >= GF__K(0.0) && z <= f->h)) return GF_EINVAL;
+    /* a solved flow has m h > m h_stop = j01 > 2; the basal layer's phase
+       tables start at 2, so a struct altered below that is refused here */
+    if (!(f->m * f->h >= GF__K(2.0) && f->m * f->h <= GF__RMAX)) return GF_EINVAL;
     s = f->h - z;
     t = GF__TAN(f->alpha);
     c4 = GF__K(4.0) / f->material.a1;
@@ -2715,7 +2737,8 @@ GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
     out->nu_smooth = out->layer == GF_LAYER_CORE ? f->nu_core : gf__nu_at(f, f->eta_core, s, out->w);
     /* a flow from gf_flow_solve never gets here with a non-finite value; a
        struct altered by the caller might: then GF_EINVAL, never GF_OK + NaN */
-    if (!(gf__finite(out->u) && gf__finite(out->w) && gf__finite(out->nu) && gf__finite(out->nu_smooth))) {
+    if (!(gf__finite(out->u) && gf__finite(out->w) && gf__finite(out->nu) && gf__finite(out->nu_smooth) &&
+          gf__finite(out->eta))) {
         out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
         out->layer = -1;
         return GF_EINVAL;
@@ -2873,6 +2896,14 @@ static gf_real gf__vext(const gf_material *mat, gf_real alpha, gf_real h, int *b
     gf_flow f;
     gf_real hs = -GF__K(1.0), r, s1 = GF__K(1.0);
     int st = gf__flow_solve_impl(mat, alpha, h, 2, 1, &f, &hs, &s1);
+    /* at or past the limiting angles V is -inf (alpha <= alpha_min: V falls
+       without bound as alpha -> alpha_min+, since h_stop, h_min -> inf) and
+       +inf (alpha >= alpha_max: the flow accelerates); only these ends can
+       give those statuses in mode 2.  For deep flows alpha_s(h) rounds to
+       alpha_min, for h ~ h_stop(alpha_max) to alpha_max: the bracket needs
+       the ends' values, not a failure. */
+    if (st == GF_ESTOPS) return -GF__HUGE;
+    if (st == GF_EACCEL) return GF__HUGE;
     if (st != GF_OK) {
         *bad = 1;
         return GF__NAN;
@@ -3000,6 +3031,7 @@ static gf_real gf__depth_fn(gf_real lh, void *ctx)
     gf__depth_ctx *c = (gf__depth_ctx *)ctx;
     gf_flow f;
     gf_real h = GF__EXP(lh);
+    if (h > GF_H_MAX) h = GF_H_MAX; /* the bracket's top end is ln(GF_H_MAX) rounded up */
     if (gf__flow_solve_impl(c->mat, c->alpha, h, 0, 1, &f, 0, 0) != GF_OK) { c->bad = 1; return GF__NAN; }
     return GF__LOG((c->rate ? f.flow_rate : f.ubar) / c->target);
 }
@@ -3009,7 +3041,7 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     gf_flow f;
     gf__depth_ctx c;
     gf_root_result r;
-    gf_real lo, hi, vlo;
+    gf_real lo, hi, vlo, flo = GF__K(0.0), step, hi_max;
     int st, k;
     if (!h) return GF_EINVAL;
     *h = GF__NAN;
@@ -3018,31 +3050,45 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     if (st != GF_OK) return st == GF_ESHALLOW ? GF_ENOCONV : st;
     vlo = rate ? f.flow_rate : f.ubar;
     if (!(target > vlo)) return GF_ESHALLOW;
-    /* ubar ~ h^1.5, q ~ h^2.5 at depth: bracket in ln h */
-    lo = GF__LOG(f.h_min) + GF__K(4.0) * GF__EPS;
-    hi = lo + GF__LOG(target / vlo) / (rate ? GF__K(2.5) : GF__K(1.5)) + GF__K(1.0);
     c.mat = m;
     c.alpha = alpha;
     c.target = target;
     c.rate = rate;
-    c.bad = 0;
-    {
-        /* flows deeper than GF_H_MAX are outside the domain: a target they
-           would need is out of range */
-        gf_real hi_max = GF__LOG(GF_H_MAX);
-        if (!(lo < hi_max)) return GF_EINVAL;
-        if (hi > hi_max) hi = hi_max;
-        for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) {
-            if (hi == hi_max) return c.bad ? GF_ENOCONV : GF_EINVAL;
-            hi = hi + GF__K(1.0) < hi_max ? hi + GF__K(1.0) : hi_max;
-        }
-        GRANFLOW_LOOP_HOOK("depth_bracket", k, 60);
+    /* ubar ~ h^1.5, q ~ h^2.5 at depth: bracket in ln h.  Low end: the first
+       depth just above h_min with a three-layer flow (ln h_min + 4 eps alone
+       rounds back to ln h_min once |ln h_min| > 4) */
+    lo = GF__LOG(f.h_min);
+    step = GF__K(4.0) * GF__EPS * (GF__FABS(lo) > GF__K(1.0) ? GF__FABS(lo) : GF__K(1.0));
+    for (k = 0; k < 8; k++) {
+        lo += step;
+        step *= GF__K(2.0);
+        c.bad = 0;
+        flo = gf__depth_fn(lo, &c);
+        if (!c.bad) break;
     }
+    GRANFLOW_LOOP_HOOK("depth_bracket_lo", k < 8 ? k + 1 : k, 8);
+    if (c.bad) return GF_ENOCONV;
+    /* flows deeper than GF_H_MAX are outside the domain: a target they would
+       need is out of range; ln(GF_H_MAX) rounded up so exp() reaches it */
+    hi_max = GF__LOG(GF_H_MAX) * (GF__K(1.0) + GF__K(2.0) * GF__EPS);
+    if (!(lo < hi_max)) return GF_EINVAL;
+    if (!(flo < GF__K(0.0))) {
+        /* the target is within rounding of ubar(h_min): so is the depth */
+        *h = GF__EXP(lo) < GF_H_MAX ? GF__EXP(lo) : GF_H_MAX;
+        return GF_OK;
+    }
+    hi = lo + GF__LOG(target / vlo) / (rate ? GF__K(2.5) : GF__K(1.5)) + GF__K(1.0);
+    if (hi > hi_max) hi = hi_max;
+    for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) {
+        if (hi == hi_max) return c.bad ? GF_ENOCONV : GF_EINVAL;
+        hi = hi + GF__K(1.0) < hi_max ? hi + GF__K(1.0) : hi_max;
+    }
+    GRANFLOW_LOOP_HOOK("depth_bracket", k, 60);
     if (c.bad || k == 60) return GF_ENOCONV;
     st = gf_root_brent(gf__depth_fn, &c, lo, hi, GF__K(0.0), GF__K(2.0) * GF__EPS, 100, &r);
     if (c.bad) return GF_ENOCONV;
     if (st != GF_OK) return st;
-    *h = GF__EXP(r.root);
+    *h = GF__EXP(r.root) < GF_H_MAX ? GF__EXP(r.root) : GF_H_MAX;
     return GF_OK;
 }
 
@@ -3070,7 +3116,11 @@ static int gf__fit_residuals(const gf_real *alpha, const gf_real *hs, int n, gf_
     for (i = 0; i < n; i++) {
         gf_real hm;
         int st = gf_h_stop(&m, alpha[i], &hm);
-        r[i] = st == GF_OK ? GF__LOG(hm / hs[i]) : GF__K(20.0);
+        if (st != GF_OK) r[i] = GF__K(20.0);
+        else {
+            gf_real ratio = hm / hs[i]; /* overflows for subnormal data: then the difference of logs */
+            r[i] = ratio > GF__K(0.0) && ratio <= GF__RMAX ? GF__LOG(ratio) : GF__LOG(hm) - GF__LOG(hs[i]);
+        }
     }
     return GF_OK;
 }

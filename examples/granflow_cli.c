@@ -981,9 +981,12 @@ static int read_fit_data(const options *o, FILE *in, const char *name, double *a
         double a, h;
         size_t len = strlen(line);
         ++lineno;
-        if (len == sizeof line - 1 && line[len - 1] != '\n' && !feof(in)) {
-            fprintf(stderr, "%s fit: error: %s:%ld: line too long (max %d characters)\n", prog,
-                    name, lineno, LINE_MAX_LEN - 2);
+        /* fgets stops at a newline; a line that does not end in one before
+           EOF was cut: too long, or holding a NUL byte (strlen stops there;
+           /dev/zero would otherwise loop for ever on empty lines) */
+        if ((len == 0 || line[len - 1] != '\n') && !feof(in)) {
+            fprintf(stderr, "%s fit: error: %s:%ld: line too long (max %d characters) or holding a NUL byte\n",
+                    prog, name, lineno, LINE_MAX_LEN - 2);
             return 0;
         }
         while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
@@ -1111,8 +1114,9 @@ static int cmd_fit(const options *o)
 
 int main(int argc, char **argv)
 {
-    static options o; /* zero-initialised */
+    options o; /* reset on every call, so main can be called again (fuzz/fuzz_cli.c) */
     int c;
+    memset(&o, 0, sizeof o);
     o.cmd = -1;
     if (argc < 2) {
         print_help(-1);

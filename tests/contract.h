@@ -23,6 +23,11 @@
 #define GFC_EPS (sizeof(gf_real) == 4 ? 1.1920929e-7 : 2.220446049250313e-16)
 
 static int gfc_finite(double x) { return x - x == 0.0; }
+/* the neighbouring gf_real of x towards `to` */
+static double gfc_next(gf_real x, double to)
+{
+    return sizeof(gf_real) == 4 ? (double)nextafterf((float)x, (float)to) : nextafter((double)x, to);
+}
 static int gfc_nan(double x) { return x != x; }
 
 static const char *gfc_status(int st)
@@ -180,10 +185,11 @@ static const char *gfc_friction(const gf_material *m, int st, double mu_b)
     if (gfc_status(st)) return gfc_status(st);
     if (st != GF_OK) return gfc_nan(mu_b) ? NULL : "gf_friction: failure with a finite mu_b";
     if (gf_flow_limits(m, &l) != GF_OK) return "gf_friction: GF_OK for an invalid material";
-    /* the ends are tan of rounded angles: tan (glibc, < 1 ulp) and the
-       library's own rounding of tan(alpha_s) give 4 eps of slack */
-    if (!(gfc_finite(mu_b) && mu_b >= tan(l.alpha_min) * (1 - 4 * GFC_EPS) &&
-          mu_b <= tan(l.alpha_max_basal) * (1 + 4 * GFC_EPS)))
+    /* the ends are tan of rounded angles, and the library works with its own
+       tan alpha'_max (A / 8 mu_E): bound by tan of the neighbouring doubles
+       (an ulp of alpha moves tan by ulp / (sin cos), ~20 eps near 87 deg) */
+    if (!(gfc_finite(mu_b) && mu_b >= tan(gfc_next(l.alpha_min, 0.0)) &&
+          mu_b <= tan(gfc_next(l.alpha_max_basal, 2.0))))
         return "gf_friction: mu_b outside [tan alpha_min, tan alpha'_max]";
     return NULL;
 }
