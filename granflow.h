@@ -26,7 +26,7 @@
  *                            arithmetic, float libm calls (sqrtf, ...) and its
  *                            own shorter tables only: for FPUs without double.
  *   GRANFLOW_LOOP_HOOK(site, iterations, bound)
- *                            a diagnostic: called with a string literal, the
+ *                            a diagnostic: called with a static string, the
  *                            trip count and its bound wherever a loop that can
  *                            end early ends (root searches, Newton iterations,
  *                            brackets); empty by default.  fuzz/replay.c
@@ -284,7 +284,8 @@ GFDEF int gf_flow_limits(const gf_material *m, gf_limits *out);
 
 /** Height of basal flows h_stop(alpha) = j01 / m (Eqs. 45-46), in grain
  *  diameters.  GF_OK for alpha_min < alpha <= alpha_max_basal; GF_ESTOPS
- *  with *h_stop = +inf for alpha <= alpha_min (no flow at any depth);
+ *  with *h_stop = +inf for alpha <= alpha_min (no flow at any depth; also
+ *  where tan alpha rounds to tan alpha_min, so that m vanishes);
  *  GF_EACCEL with *h_stop = NaN for alpha > alpha_max_basal (eta_b < 0: no
  *  basal flow); GF_EINVAL for bad input. */
 GFDEF int gf_h_stop(const gf_material *m, gf_real alpha, gf_real *h_stop);
@@ -366,7 +367,8 @@ typedef struct {
  *  Status, first match wins:
  *    GF_EINVAL   bad input (NaN, inf, h <= 0 or > GF_H_MAX, alpha outside (0, pi/2), an
  *                invalid material, out == NULL): every output field NaN;
- *    GF_ESTOPS   alpha <= alpha_min: only the inputs are set;
+ *    GF_ESTOPS   alpha <= alpha_min (or tan alpha rounds to tan alpha_min,
+ *                where m of Eq. 45 vanishes): only the inputs are set;
  *    GF_EACCEL   alpha >= alpha_max (or tan alpha rounds to tan alpha_max,
  *                where k of Eq. 31 vanishes): m, eta_b, xi_b and h_stop are set
  *                where alpha <= alpha_max_basal (basal flows remain
@@ -1864,16 +1866,24 @@ static void gf__root_fill(gf_root_result *out, gf_real x, gf_real fx, gf_real lo
  * ~ 4 log2(|b - a| / tol) steps without progress it bisects.
  * Tolerance per step: tol1 = abs_tol + rel_tol |b| + 2 eps |b| + DBL_TRUE_MIN,
  * so a zero tolerance still ends at full precision. */
-static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb, gf_real abs_tol,
-                     gf_real rel_tol, int max_iter, gf_root_result *out);
+static int gf__brent(const char *site, gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb,
+                     gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out);
 
-GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
-                        gf_real rel_tol, int max_iter, gf_root_result *out)
+/* gf_root_brent with the name GRANFLOW_LOOP_HOOK reports (each internal
+   caller has its own, so the loop counts tell them apart) */
+static int gf__root_brent_at(const char *site, gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
+                             gf_real rel_tol, int max_iter, gf_root_result *out)
 {
     if (!out) return GF_EINVAL;
     gf__root_fill(out, GF__NAN, GF__NAN, GF__NAN, GF__NAN, 0);
     if (!f || !gf__root_args_ok(a, b, abs_tol, rel_tol, max_iter)) return GF_EINVAL;
-    return gf__brent(f, ctx, a, b, f(a, ctx), f(b, ctx), abs_tol, rel_tol, max_iter, out);
+    return gf__brent(site, f, ctx, a, b, f(a, ctx), f(b, ctx), abs_tol, rel_tol, max_iter, out);
+}
+
+GFDEF int gf_root_brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real abs_tol,
+                        gf_real rel_tol, int max_iter, gf_root_result *out)
+{
+    return gf__root_brent_at("brent", f, ctx, a, b, abs_tol, rel_tol, max_iter, out);
 }
 
 /* Brent's method with f(a), f(b) already known (callers that bracketed
@@ -1932,11 +1942,12 @@ static int gf__brent_run(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, g
     }
 }
 
-static int gf__brent(gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb, gf_real abs_tol,
-                     gf_real rel_tol, int max_iter, gf_root_result *out)
+static int gf__brent(const char *site, gf_fn f, void *ctx, gf_real a, gf_real b, gf_real fa, gf_real fb,
+                     gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
 {
     int st = gf__brent_run(f, ctx, a, b, fa, fb, abs_tol, rel_tol, max_iter, out);
-    GRANFLOW_LOOP_HOOK("brent", out->iterations, max_iter);
+    GRANFLOW_LOOP_HOOK(site, out->iterations, max_iter);
+    (void)site;
     return st;
 }
 
@@ -2012,12 +2023,19 @@ static int gf__newton_run(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real 
     }
 }
 
+static int gf__root_newton_at(const char *site, gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
+                              gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
+{
+    int st = gf__newton_run(fdf, ctx, x0, a, b, abs_tol, rel_tol, max_iter, out);
+    if (out) GRANFLOW_LOOP_HOOK(site, out->iterations, max_iter);
+    (void)site;
+    return st;
+}
+
 GFDEF int gf_root_newton(gf_fdf fdf, void *ctx, gf_real x0, gf_real a, gf_real b,
                          gf_real abs_tol, gf_real rel_tol, int max_iter, gf_root_result *out)
 {
-    int st = gf__newton_run(fdf, ctx, x0, a, b, abs_tol, rel_tol, max_iter, out);
-    if (out) GRANFLOW_LOOP_HOOK("newton", out->iterations, max_iter);
-    return st;
+    return gf__root_newton_at("newton", fdf, ctx, x0, a, b, abs_tol, rel_tol, max_iter, out);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -2106,7 +2124,7 @@ GFDEF int gf_nu_from_pressure(gf_real y, gf_real *nu)
     {
         gf_root_result r;
         gf_real yy = y, x0 = GF__SQRT(y); /* nu^2 ~ y for small y */
-        int st = gf_root_newton(gf__nu_cubic, &yy, x0 < GF__NU_F ? x0 : GF__K(0.5) * GF__NU_F, GF__K(0.0),
+        int st = gf__root_newton_at("nu_from_pressure_newton", gf__nu_cubic, &yy, x0 < GF__NU_F ? x0 : GF__K(0.5) * GF__NU_F, GF__K(0.0),
                                 GF__NU_F, GF__K(0.0), GF__K(4.0) * GF__EPS, 100, &r);
         if (st != GF_OK) return st;
         *nu = r.root;
@@ -2284,7 +2302,7 @@ GFDEF int gf_h_stop_agitated(const gf_material *m, gf_real alpha, const gf_base 
     c.m = GF__SQRT(gf__m2(&q, t));
     /* kappa J0 - m J1 falls from kappa > 0 at 0 to -m J1(j01) < 0 at j01,
        monotonically (J0/J1 decreases there): one root */
-    st = gf_root_brent(gf__hstop_agitated_fn, &c, GF__K(0.0), GF__J01, GF__K(0.0), GF__K(4.0) * GF__EPS,
+    st = gf__root_brent_at("h_stop_agitated_brent", gf__hstop_agitated_fn, &c, GF__K(0.0), GF__J01, GF__K(0.0), GF__K(4.0) * GF__EPS,
                        200, &r);
     if (st != GF_OK) return st;
     *h_stop = r.root / c.m;
@@ -2342,7 +2360,7 @@ static int gf__theta_inverse(int n, gf_real target, gf_real lo, gf_real hi, gf_r
     int st;
     c.n = n;
     c.target = target;
-    st = gf_root_newton(gf__theta_fdf, &c, x0, lo, hi, GF__K(0.0), GF__K(4.0) * GF__EPS, 100, &r);
+    st = gf__root_newton_at("phase_inverse_newton", gf__theta_fdf, &c, x0, lo, hi, GF__K(0.0), GF__K(4.0) * GF__EPS, 100, &r);
     *x = r.root;
     return st;
 }
@@ -2813,7 +2831,7 @@ static int gf__mass_integrals(const gf_flow *f, gf_real *num_out, gf_real *den_o
     /* basal layer: y falls with z (w rises, s falls) from +inf at the base */
     if (gf__y_minus_yf(zb, (void *)f) < GF__K(0.0)) {
         gf_root_result r;
-        st = gf_root_brent(gf__y_minus_yf, (void *)f, GF__K(0.0), zb, GF__K(0.0), GF__K(4.0) * GF__EPS, 200, &r);
+        st = gf__root_brent_at("mass_basal_nu_f_brent", gf__y_minus_yf, (void *)f, GF__K(0.0), zb, GF__K(0.0), GF__K(4.0) * GF__EPS, 200, &r);
         if (st != GF_OK) return st;
         zc = r.root;
         if ((st = gf__mass_segment(f, GF__K(0.0), zc, 0, &num, &den)) != GF_OK) return st;
@@ -2839,7 +2857,7 @@ static int gf__mass_integrals(const gf_flow *f, gf_real *num_out, gf_real *den_o
         /* y = 0 < y_f at the free surface itself; (an end h (1 - eps) was
            not always above the crossing: s = h eps exceeds it for h >> ell
            in the float build) */
-        st = gf_root_brent(gf__y_minus_yf, (void *)f, zl, f->h, GF__K(0.0), GF__K(4.0) * GF__EPS, 200, &r);
+        st = gf__root_brent_at("mass_surface_nu_f_brent", gf__y_minus_yf, (void *)f, zl, f->h, GF__K(0.0), GF__K(4.0) * GF__EPS, 200, &r);
         if (st != GF_OK) return st;
         zc = r.root;
         if ((st = gf__mass_segment(f, zl, zc, 0, &num, &den)) != GF_OK) return st;
@@ -2963,13 +2981,23 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
        the distance to alpha_max until V exceeds ubar (V -> inf there);
        otherwise saturate [extension] */
     lo = as;
-    for (k = 0; k < 60; k++) {
-        vlo = gf__vext(m, lo, h, &c.bad);
-        if (c.bad) return GF_ENOCONV;
-        if (vlo < ubar) break;
-        lo = as - (as - q.alpha_min) * GF__POW(GF__K(2.0), (gf_real)(k - 59));
+    vlo = gf__vext(m, lo, h, &c.bad);
+    if (c.bad) return GF_ENOCONV;
+    {
+        int evals = 1;
+        /* distances (as - alpha_min) 2^(k - 59), skipping those that round
+           to the angle already tried (deep flows: as is an ulp above
+           alpha_min); the last is alpha_min itself, where V = -inf */
+        for (k = 0; k < 60 && !(vlo < ubar); k++) {
+            gf_real next = k < 59 ? as - (as - q.alpha_min) * GF__POW(GF__K(2.0), (gf_real)(k - 59)) : q.alpha_min;
+            if (next == lo) continue;
+            lo = next;
+            vlo = gf__vext(m, lo, h, &c.bad);
+            evals++;
+            if (c.bad) return GF_ENOCONV;
+        }
+        GRANFLOW_LOOP_HOOK("friction_bracket_lo", evals, 61);
     }
-    GRANFLOW_LOOP_HOOK("friction_bracket_lo", k < 60 ? k + 1 : k, 60);
     {
         gf_real dist = GF__K(0.5) * (q.alpha_max - as); /* alpha_max - hi */
         for (k = 1; k <= 60; k++) {
@@ -2998,7 +3026,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
        d alpha / alpha <= 1.4 x that on (0, pi/4], 20 times inside the 1e-12
        round trip; the float build asks for 64 eps */
     gf__root_fill(&r, GF__NAN, GF__NAN, GF__NAN, GF__NAN, 0);
-    st = gf__brent(gf__fric_fn, &c, lo, hi, vlo - ubar, vhi - ubar, GF__K(0.0),
+    st = gf__brent("friction_brent", gf__fric_fn, &c, lo, hi, vlo - ubar, vhi - ubar, GF__K(0.0),
                    GF__FLOAT ? GF__K(64.0) * GF__EPS : GF__K(2e-14), 100, &r);
     if (c.bad) return GF_ENOCONV;
     if (st != GF_OK) return st;
@@ -3085,7 +3113,7 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     }
     GRANFLOW_LOOP_HOOK("depth_bracket", k, 60);
     if (c.bad || k == 60) return GF_ENOCONV;
-    st = gf_root_brent(gf__depth_fn, &c, lo, hi, GF__K(0.0), GF__K(2.0) * GF__EPS, 100, &r);
+    st = gf__root_brent_at("depth_brent", gf__depth_fn, &c, lo, hi, GF__K(0.0), GF__K(2.0) * GF__EPS, 100, &r);
     if (c.bad) return GF_ENOCONV;
     if (st != GF_OK) return st;
     *h = GF__EXP(r.root) < GF_H_MAX ? GF__EXP(r.root) : GF_H_MAX;

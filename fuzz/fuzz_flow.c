@@ -61,6 +61,10 @@ static void check_h_stop(const gf_material *m, const gf_limits *lim, int valid, 
         FZ_REQUIRE(st == GF_ESTOPS, "gf_h_stop: alpha <= alpha_min not GF_ESTOPS");
     } else if (alpha > lim->alpha_max_basal) {
         FZ_REQUIRE(st == GF_EACCEL, "gf_h_stop: alpha > alpha'_max not GF_EACCEL");
+    } else if (tan(alpha) <= fz_tan_min(m) * (1 + 4e-16)) {
+        /* above alpha_min, but tan(alpha) within rounding of tan(alpha_min)
+           (Eq. 24): m of Eq. (45) vanishes, the header counts it as stopping */
+        FZ_REQUIRE(st == GF_OK || st == GF_ESTOPS, "gf_h_stop: alpha within rounding of alpha_min: not GF_OK/GF_ESTOPS");
     } else {
         FZ_REQUIRE(st == GF_OK, "gf_h_stop: alpha_min < alpha <= alpha'_max not GF_OK");
     }
@@ -216,7 +220,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         FZ_REQUIRE(st == GF_EACCEL, "gf_flow_solve: alpha >= alpha_max not GF_EACCEL");
         /* h_stop is set exactly where alpha <= alpha'_max */
         FZ_REQUIRE(fz_finite(f.h_stop) == (alpha <= lim.alpha_max_basal), "gf_flow_solve: GF_EACCEL with h_stop set wrongly");
-    } else if (tan(alpha) >= 0.25 * sqrt(m.a1 * 24.0 * (1.0 - m.e_eff) / 1.7724538509055159) * (1 - 4e-16)) {
+    } else if (tan(alpha) >= fz_tan_max(&m) * (1 - 4e-16)) {
         /* alpha below alpha_max, but tan(alpha) within rounding of tan(alpha_max)
            = sqrt(a1 a3)/4 (Eq. 26): k of Eq. (31) vanishes, the header
            counts it as alpha >= alpha_max */
@@ -225,7 +229,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     } else {
         FZ_REQUIRE(st != GF_EINVAL && st != GF_EACCEL, "gf_flow_solve: alpha_min < alpha < alpha_max, valid h, but GF_EINVAL/GF_EACCEL");
         FZ_REQUIRE(st != GF_ENOCONV, "gf_flow_solve: GF_ENOCONV (header: not observed on the validation set)");
-        if (st == GF_ESTOPS) FZ_REQUIRE(h <= f.h_stop, "gf_flow_solve: GF_ESTOPS with h > h_stop");
+        /* h <= h_stop, or alpha at alpha_min to rounding (tan alpha rounds to
+           tan alpha_min: m = 0, only the inputs set) */
+        if (st == GF_ESTOPS)
+            FZ_REQUIRE(h <= f.h_stop || (fz_isnan(f.h_stop) && tan(alpha) <= fz_tan_min(&m) * (1 + 4e-16)),
+                       "gf_flow_solve: GF_ESTOPS with h > h_stop");
         if (st == GF_OK || st == GF_ESHALLOW) FZ_REQUIRE(h > f.h_stop, "gf_flow_solve: flow with h <= h_stop");
     }
     if (fz_finite(f.h_stop) && fz_finite(hs_fn))

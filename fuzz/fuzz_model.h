@@ -111,6 +111,18 @@ static int fz_material(fz_in *in, gf_material *m)
 }
 
 
+/* tan(alpha_min) and tan(alpha_max) of Eqs. (24), (26), with a3 of Eq. (18):
+   angles whose tan rounds to these are at the limits for the library */
+static double fz_tan_max(const gf_material *m)
+{
+    return 0.25 * sqrt(m->a1 * 24.0 * (1.0 - m->e_eff) / 1.7724538509055159);
+}
+static double fz_tan_min(const gf_material *m)
+{
+    double A = m->a1 * 24.0 * (1.0 - m->e_eff) / 1.7724538509055159;
+    return m->mu_e / (1.0 + 4.0 * m->mu_e * m->mu_e / A);
+}
+
 /* An angle; lim is NULL when the material has no limits. */
 static double fz_alpha(fz_in *in, const gf_limits *lim)
 {
