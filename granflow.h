@@ -234,9 +234,10 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n
 /* The flow model: material and limiting angles (Louge 2003, Secs. II-V)     */
 /* ------------------------------------------------------------------------ */
 /* Units: lengths in grain diameters d, velocities in sqrt(g d), angles in
- * radians.  Every function validates its input: NaN, inf, negative depths,
- * angles outside (0, pi/2), mu_E <= 0, e_eff outside (0, 1), a1 <= 0 and
- * NULL pointers give GF_EINVAL, never a silent NaN. */
+ * radians.  Every function validates its input: NaN, inf, depths outside
+ * (0, GF_H_MAX], angles outside (0, pi/2), materials outside the domain
+ * below and NULL pointers give GF_EINVAL, never a silent NaN; GF_OK comes
+ * only with finite, physical outputs (README "Guarantees"). */
 
 /** a1 of Jenkins' dense kinetic theory, 8 (1 + pi/12) / (5 sqrt(pi)) (Eq. 11). */
 #define GF_A1_THEORY ((gf_real)1.1390305137971455)
@@ -246,13 +247,13 @@ GFDEF int gf_quad_gauss_legendre(gf_fn f, void *ctx, gf_real a, gf_real b, int n
  *  have mu_E ~ 0.1-1 and a1 ~ 1-2; outside these bounds the model's
  *  constants under- or overflow, so the library refuses them. */
 #define GF_MU_E_MIN ((gf_real)1e-2)
+#define GF_MU_E_MAX ((gf_real)1e2)
+#define GF_A1_MIN ((gf_real)1e-2)
+#define GF_A1_MAX ((gf_real)1e2)
 /** Deepest flow accepted (grain diameters): velocities grow like h^1.5 and
  *  the flow rate like h^2.5, so this keeps every output finite, also in
  *  the float build.  1e12 d is 1e9 m of 1 mm grains. */
 #define GF_H_MAX ((gf_real)1e12)
-#define GF_MU_E_MAX ((gf_real)1e2)
-#define GF_A1_MIN ((gf_real)1e-2)
-#define GF_A1_MAX ((gf_real)1e2)
 
 /** A granular material: internal friction mu_E (Eq. 8), effective
  *  restitution e_eff (Eq. 18) and the shear-stress constant a1 (Eq. 11). */
@@ -268,14 +269,19 @@ typedef struct {
 
 /** The material whose limiting angles are alpha_min < alpha_max (radians,
  *  in (0, pi/2)) for the given a1 > 0: mu_E from Eq. (52) (independent of
- *  a1), e_eff from Eq. (53) with that a1.  GF_EINVAL if the angles are out
- *  of range or not ordered, or if e_eff would fall outside (0, 1). */
+ *  a1), e_eff from Eq. (53) with that a1.  GF_EINVAL (mu_E, e_eff NaN) if
+ *  the angles are out of range or not ordered, or if the material falls
+ *  outside the domain of gf_material_check (e_eff outside (0, 1), mu_E or
+ *  a1 outside their bounds). */
 GFDEF int gf_material_from_limits(gf_real alpha_min, gf_real alpha_max, gf_real a1,
                                   gf_material *out);
 
 /** Checks a material: GF_OK when mu_E, e_eff, a1 lie in the material
- *  domain above and 2 mu_E < sqrt(a1 a3) (the branch of Eq. 25 the model uses;
- *  true of every material from gf_material_from_limits); else GF_EINVAL. */
+ *  domain above, 2 mu_E < sqrt(a1 a3), and the three limiting angles come
+ *  out strictly ordered in gf_real (within ~1e-8 of 2 mu_E = sqrt(a1 a3)
+ *  they are equal to rounding and no flow exists).  2 mu_E < sqrt(a1 a3)
+ *  is the branch of Eq. 25 the model uses, true of every material from
+ *  gf_material_from_limits.  Else GF_EINVAL. */
 GFDEF int gf_material_check(const gf_material *m);
 
 /** Limiting angles of a material (Eqs. 24, 26, 47).  GF_EINVAL for an
@@ -378,7 +384,8 @@ typedef struct {
  *    GF_ESHALLOW h <= h_min: as above plus b (for h > h_stop);
  *    GF_OK       every field is finite and physical (0 <= eta < 1,
  *                0 < nu_core < 0.64, 0 < h_stop < h_min < h, 0 < b,
- *                b + ell <= h, 0 <= u_b <= u_ell <= u_surface, ...:
+ *                b + ell <= h (to rounding: within ulps of h_min the
+ *                core is empty), 0 <= u_b <= u_ell <= u_surface, ...:
  *                tests/contract.h lists every clause).
  *  GF_ENOCONV is returned if an internal root search fails (not observed
  *  on the validation set). */
@@ -401,8 +408,11 @@ GFDEF int gf_flow_profile(const gf_flow *f, int n, const gf_real *z, gf_point *o
  *  eta), by 32-point Gauss-Legendre quadrature on pieces where the
  *  integrands are smooth: each layer, split where nu crosses nu_f = 0.49
  *  (the kink of g12, Eqs. 12-13), the top piece in sqrt(h - z) (nu ~
- *  sqrt(h - z) at the free surface).  GF_EINVAL unless f solved with
- *  GF_OK. */
+ *  sqrt(h - z) at the free surface).  GF_OK with 0 < u_mass <=
+ *  u_surface (to rounding); GF_EINVAL (*u_mass NaN) unless f solved with
+ *  GF_OK; GF_ENOCONV if a nu = nu_f crossing is not found (a struct
+ *  altered by the caller; at most 21 of the 200 allowed steps on 135 248
+ *  solved flows). */
 GFDEF int gf_flow_mass_average(const gf_flow *f, gf_real *u_mass);
 
 /** The inverse of nu^2 g12(nu) = y for y >= 0 (Eqs. 12-13, 21): the volume
@@ -2192,9 +2202,15 @@ GFDEF int gf_material_from_limits(gf_real alpha_min, gf_real alpha_max, gf_real 
     mu = GF__K(2.0) * T * tm / (T + GF__SQRT((T - tm) * (T + tm)));
     e = GF__K(1.0) - GF__K(2.0) * GF__SQRT_PI / (GF__K(3.0) * a1) * T * T; /* (53) */
     if (!(e > GF__K(0.0))) return GF_EINVAL;
-    out->mu_e = mu;
-    out->e_eff = e;
-    return gf_material_check(out);
+    {
+        gf_material m;
+        m.mu_e = mu;
+        m.e_eff = e;
+        m.a1 = a1;
+        if (gf_material_check(&m) != GF_OK) return GF_EINVAL; /* outside the domain: out stays NaN */
+        *out = m;
+    }
+    return GF_OK;
 }
 
 GFDEF int gf_flow_limits(const gf_material *m, gf_limits *out)
@@ -2444,8 +2460,9 @@ static gf_real gf__basal_integral(const gf__basal *c, gf_real a, gf_real span)
         return r * sum;
     } else {
         gf_real la = GF__LOG(a), lX = GF__LOG(c->X), width = lX - la;
-        int p, panels = 1 + (int)(width / GF__K(3.0));
-        if (panels > 16) panels = 16; /* a > X e^-48: beyond any flow */
+        gf_real pw = width / GF__K(3.0);
+        int p, panels = pw < GF__K(15.0) ? 1 + (int)pw : 16; /* a > X e^-48: beyond any flow; also
+                                                               no int conversion of inf/NaN */
         for (p = 0; p < panels; p++) {
             gf_real lo = la + width * (gf_real)p / (gf_real)panels;
             gf_real hi = la + width * (gf_real)(p + 1) / (gf_real)panels;
@@ -2534,7 +2551,8 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
         /* h within rounding of h_min: the root of (51) is m ell to within its
            conditioning; keep the layers from overlapping (b + ell <= h) */
         xb = out->m * out->ell;
-        out->b = (X - xb) / out->m;
+        delta = X - xb;
+        out->b = delta / out->m;
     }
 
     /* (49)-(50) without 0/0: w1 = K Y0(X), w2 = -K J0(X), where the
@@ -2555,7 +2573,7 @@ static int gf__flow_tail(const gf__mat *qp, gf_real t, gf_real h, int at_hmin, i
        may round below ell at h_min, where the core has zero thickness */
     core15 = sb * GF__SQRT(sb) - out->ell * GF__SQRT(out->ell);
     core25 = sb * sb * GF__SQRT(sb) - out->ell * out->ell * GF__SQRT(out->ell);
-    if (core15 < GF__K(0.0)) core15 = core25 = GF__K(0.0);
+    if (sb <= out->ell || core15 < GF__K(0.0) || core25 < GF__K(0.0)) core15 = core25 = GF__K(0.0);
     if (!fast) {
         out->u_b = c4 * out->xi_b * K / out->m * gf__basal_integral(&bas, xb, delta);
         out->u_ell = out->u_b + c4 * out->xi_core * out->w_core * (GF__K(2.0) / GF__K(3.0)) * core15; /* (28) */
@@ -2610,7 +2628,7 @@ static gf_real gf__dlnubar_dlnh(const gf_flow *f)
    solution, core of zero thickness), whatever h is passed; mode 2: as 0
    for h > h_min, as 1 otherwise, with the h asked for stored in
    *shallow_h (else *shallow_h is left alone); slope (may be NULL) gets
-   d ln ubar / d ln h of the flow solved (a forward difference); with
+   d ln ubar / d ln h of the flow solved (closed form, mode 1 only); with
    fast != 0 it skips u_b, u_ell and u_surface (the basal quadrature), which
    the depth average does not need. */
 static int gf__flow_solve_impl(const gf_material *mat, gf_real alpha, gf_real h, int mode, int fast,
@@ -2717,9 +2735,12 @@ GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
     out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
     out->layer = -1;
     if (!f || f->status != GF_OK || !(z >= GF__K(0.0) && z <= f->h)) return GF_EINVAL;
-    /* a solved flow has m h > m h_stop = j01 > 2; the basal layer's phase
-       tables start at 2, so a struct altered below that is refused here */
-    if (!(f->m * f->h >= GF__K(2.0) && f->m * f->h <= GF__RMAX)) return GF_EINVAL;
+    /* a solved flow has m h > m h_stop = j01 > 2 (the basal layer's phase
+       tables start at 2) and 0 < b, ell < h: a struct altered outside that
+       is refused here */
+    if (!(f->m * f->h >= GF__K(2.0) && f->m * f->h <= GF__RMAX && f->b > GF__K(0.0) && f->b < f->h &&
+          f->ell > GF__K(0.0) && f->ell < f->h))
+        return GF_EINVAL;
     s = f->h - z;
     t = GF__TAN(f->alpha);
     c4 = GF__K(4.0) / f->material.a1;
@@ -3003,7 +3024,10 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
         for (k = 1; k <= 60; k++) {
             hi = q.alpha_max - dist;
             vhi = gf__vext(m, hi, h, &c.bad);
-            if (c.bad) break; /* hi rounds to alpha_max: no steady flow is that fast */
+            if (c.bad) return GF_ENOCONV;
+            /* hi rounds to alpha_max (V = +inf there): no steady flow below
+               alpha_max is that fast */
+            if (!(vhi < GF__HUGE)) break;
             if (vhi >= ubar) break;
             lo = hi;
             vlo = vhi;
@@ -3016,7 +3040,7 @@ GFDEF int gf_friction(const gf_material *m, gf_real h, gf_real ubar, gf_real *mu
         }
         GRANFLOW_LOOP_HOOK("friction_bracket_hi", k <= 60 ? k : 60, 60);
     }
-    if (c.bad || vhi < ubar) {
+    if (!(vhi < GF__HUGE) || vhi < ubar) {
         /* V grows without bound only at alpha_max itself (like
            (alpha_max - alpha)^-1/2 for thin flows): saturate [extension] */
         *mu_b = q.tan_max;
@@ -3108,7 +3132,7 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     hi = lo + GF__LOG(target / vlo) / (rate ? GF__K(2.5) : GF__K(1.5)) + GF__K(1.0);
     if (hi > hi_max) hi = hi_max;
     for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) {
-        if (hi == hi_max) return c.bad ? GF_ENOCONV : GF_EINVAL;
+        if (hi == hi_max) return GF_EINVAL; /* (a failed solve gives NaN: the loop ends) */
         hi = hi + GF__K(1.0) < hi_max ? hi + GF__K(1.0) : hi_max;
     }
     GRANFLOW_LOOP_HOOK("depth_bracket", k, 60);
@@ -3269,6 +3293,10 @@ GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
     v = gf_velocity_scale(u);
     if (!f || f->status != GF_OK || !gf__finite(v) || !(u->rho_s > GF__K(0.0) && u->rho_s <= GF__RMAX))
         return GF_EINVAL;
+    /* mass flux = rho_s int nu u dz (the mass average's numerator); first,
+       so that a failure leaves every output NaN */
+    st = gf__mass_integrals(f, &num, &den);
+    if (st != GF_OK) return st;
     d = u->d;
     out->h = f->h * d;
     out->h_stop = f->h_stop * d;
@@ -3279,9 +3307,6 @@ GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
     out->u_surface = f->u_surface * v;
     out->ubar = f->ubar * v;
     out->flow_rate = f->flow_rate * v * d;
-    /* mass flux = rho_s int nu u dz (the mass average's numerator) */
-    st = gf__mass_integrals(f, &num, &den);
-    if (st != GF_OK) return st;
     out->mass_flux = u->rho_s * num * v * d;
     if (!(gf__finite(out->h) && gf__finite(out->h_stop) && gf__finite(out->h_min) && gf__finite(out->b) &&
           gf__finite(out->ell) && gf__finite(out->u_surface) && gf__finite(out->ubar) &&

@@ -440,20 +440,46 @@ static void test_flows(void)
         verdict(gf_flow_profile(&f, 0, NULL, NULL) == GF_OK ? NULL : "n = 0 refused", "gf_flow_profile", 0, 0, 0);
         verdict(gf_flow_mass_average(NULL, &um) == GF_EINVAL ? NULL : "NULL flow", "gf_flow_mass_average", 0, 0, 0);
         verdict(gf_flow_mass_average(&f, NULL) == GF_EINVAL ? NULL : "NULL out", "gf_flow_mass_average", 0, 0, 0);
-        /* a GF_OK flow altered by the caller: finite outputs or GF_EINVAL */
-        if (f.status == GF_OK) {
-            gf_flow g = f;
-            g.w_core = (R)NAN;
-            g.w_surf = (R)HUGE_VAL;
-            g.xi_b = (R)NAN;
-            for (i = 0; i <= 20; i++) {
-                R zz = g.h * (R)i / 20;
-                int st = gf_flow_at(&g, zz, &p);
-                verdict(gfc_status(st) ? gfc_status(st)
-                                       : (st == GF_OK && !(gfc_finite(p.u) && gfc_finite(p.w) && gfc_finite(p.nu)))
-                                             ? "altered flow: GF_OK with a non-finite output" : NULL,
-                        "gf_flow_at (altered flow)", zz, 0, 0);
-            }
+        /* a GF_OK flow (Pouliquen's system 1, 25 deg, h = 30) altered by the
+           caller, one field at a time (every special value): a status and
+           finite outputs, or GF_EINVAL with NaN; no crash, no out-of-bounds
+           read (ASan/UBSan) */
+        {
+            gf_material m1;
+            gf_flow g0;
+            int fld, k;
+            gf_material_from_limits((R)0.3613, (R)0.5725, GF_A1_THEORY, &m1);
+            verdict(gf_flow_solve(&m1, (R)0.4363, 30, &g0) == GF_OK ? NULL : "system 1 not solved", "altered flow", 0, 0, 0);
+            for (fld = 0; fld < 8; fld++)
+                for (k = 0; k < n_specials; k++) {
+                    gf_flow g = g0;
+                    gf_flow_si si;
+                    gf_units units = {(R)1e-3, (R)9.81, 2500};
+                    R uma;
+                    R *fields[8] = {&g.h, &g.b, &g.m, &g.ell, &g.w_core, &g.w_surf, &g.xi_b, &g.eta_core};
+                    int st;
+                    *fields[fld] = specials[k];
+                    for (i = 0; i <= 20; i++) {
+                        R zz = g0.h * (R)i / 20;
+                        st = gf_flow_at(&g, zz, &p);
+                        verdict(gfc_status(st) ? gfc_status(st)
+                                : (st == GF_OK && !(gfc_finite(p.u) && gfc_finite(p.w) && gfc_finite(p.nu) &&
+                                                    gfc_finite(p.nu_smooth) && gfc_finite(p.eta)))
+                                    ? "altered flow: GF_OK with a non-finite output"
+                                : (st != GF_OK && p.u == p.u) ? "altered flow: failure with a finite u" : NULL,
+                                "gf_flow_at (altered flow)", fld, specials[k], zz);
+                    }
+                    uma = 7;
+                    st = gf_flow_mass_average(&g, &uma);
+                    verdict(gfc_status(st) ? gfc_status(st)
+                            : (st == GF_OK) != gfc_finite(uma) ? "altered flow: mass average status and value disagree" : NULL,
+                            "gf_flow_mass_average (altered flow)", fld, specials[k], 0);
+                    st = gf_flow_to_si(&g, &units, &si);
+                    verdict(gfc_status(st) ? gfc_status(st)
+                            : (st != GF_OK && (si.h == si.h || si.mass_flux == si.mass_flux))
+                                ? "altered flow: gf_flow_to_si failure with finite outputs" : NULL,
+                            "gf_flow_to_si (altered flow)", fld, specials[k], 0);
+                }
         }
     }
     END
@@ -624,7 +650,6 @@ static void test_units(void)
     gf_flow f;
     int i, j, k;
     BEGIN("gf_flow_to_si / gf_velocity_scale")
-    gf_flow_solve(&valid[0], (R)0.5 * ((R)0.3613 + (R)0.5725), 30, &f);
     {
         gf_material m;
         gf_material_from_limits((R)0.3613, (R)0.5725, GF_A1_THEORY, &m);
