@@ -3131,8 +3131,19 @@ static int gf__depth_from(const gf_material *m, gf_real alpha, gf_real target, i
     }
     hi = lo + GF__LOG(target / vlo) / (rate ? GF__K(2.5) : GF__K(1.5)) + GF__K(1.0);
     if (hi > hi_max) hi = hi_max;
-    for (k = 0; k < 60 && gf__depth_fn(hi, &c) < GF__K(0.0); k++) {
-        if (hi == hi_max) return GF_EINVAL; /* (a failed solve gives NaN: the loop ends) */
+    for (k = 0; k < 60; k++) {
+        gf_real fhi = gf__depth_fn(hi, &c);
+        if (!(fhi < GF__K(0.0))) break; /* (a failed solve gives NaN: the loop ends) */
+        if (hi == hi_max) {
+            /* the target is above ubar(GF_H_MAX): out of range, unless only by
+               the rounding of ubar (a few ulps; ubar is not monotone at that
+               level), when the depth is GF_H_MAX to rounding */
+            if (fhi >= -GF__K(16.0) * GF__EPS) {
+                *h = GF_H_MAX;
+                return GF_OK;
+            }
+            return GF_EINVAL;
+        }
         hi = hi + GF__K(1.0) < hi_max ? hi + GF__K(1.0) : hi_max;
     }
     GRANFLOW_LOOP_HOOK("depth_bracket", k, 60);
