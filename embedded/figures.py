@@ -395,11 +395,21 @@ def main():
     p("  callbacks (address-taken): %s" % "; ".join(
         "%s -> %s" % (k, ", ".join(sorted(v))) for k, v in sorted(taken.items())))
     p("  context-insensitive bound (any callback at any indirect call): %d bytes" % total2)
-    cyc = st.cycles or st2.cycles
-    if cyc:
-        p("  RECURSION: %s" % "; ".join(" -> ".join(c) for c in cyc[:5]))
+    # recursion is judged on the context-sensitive graph (each indirect call
+    # goes to the callbacks its caller chain passes); the context-insensitive
+    # one lets every callback run at every indirect call, so its cycles
+    # (e.g. the friction solver's callback inside the flow solver's own phase
+    # inversion) are not paths the code can take
+    if st.cycles:
+        ok = False
+        p("  RECURSION: %s" % "; ".join(" -> ".join(c) for c in st.cycles[:5]))
     else:
-        p("  recursion: none (the call graph from gf_flow_solve is acyclic)")
+        p("  recursion: none (the call graph from gf_flow_solve, each indirect call to"
+          " the callbacks its caller chain passes, is acyclic)")
+    if st2.cycles:
+        p("  (the context-insensitive graph has %d cycle(s) through callbacks no caller"
+          " passes there, e.g. %s: not paths the code can take)"
+          % (len(st2.cycles), " -> ".join(st2.cycles[0])))
     for n in sorted(st.notes):
         p("  note: %s" % n)
     if mism:
