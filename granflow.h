@@ -2727,13 +2727,18 @@ static gf_real gf__nu_at(const gf_flow *f, gf_real eta, gf_real s, gf_real w)
     return nu;
 }
 
+static void gf__point_fill_nan(gf_point *out)
+{
+    out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
+    out->layer = -1;
+}
+
 GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
 {
     gf_real s, t, c4;
     if (!out) return GF_EINVAL;
     out->z = z;
-    out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
-    out->layer = -1;
+    gf__point_fill_nan(out);
     if (!f || f->status != GF_OK || !(z >= GF__K(0.0) && z <= f->h)) return GF_EINVAL;
     /* a solved flow has m h > m h_stop = j01 > 2 (the basal layer's phase
        tables start at 2) and 0 < b, ell < h: a struct altered outside that
@@ -2778,8 +2783,7 @@ GFDEF int gf_flow_at(const gf_flow *f, gf_real z, gf_point *out)
        struct altered by the caller might: then GF_EINVAL, never GF_OK + NaN */
     if (!(gf__finite(out->u) && gf__finite(out->w) && gf__finite(out->nu) && gf__finite(out->nu_smooth) &&
           gf__finite(out->eta))) {
-        out->u = out->w = out->nu = out->nu_smooth = out->eta = GF__NAN;
-        out->layer = -1;
+        gf__point_fill_nan(out);
         return GF_EINVAL;
     }
     return GF_OK;
@@ -3294,13 +3298,18 @@ GFDEF gf_real gf_velocity_scale(const gf_units *u)
     return GF__SQRT(u->g) * GF__SQRT(u->d); /* not sqrt(g d): that over/underflows for extreme units */
 }
 
+static void gf__si_fill_nan(gf_flow_si *out)
+{
+    out->h = out->h_stop = out->h_min = out->b = out->ell = GF__NAN;
+    out->u_b = out->u_surface = out->ubar = out->flow_rate = out->mass_flux = GF__NAN;
+}
+
 GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
 {
     gf_real v, d, num, den;
     int st;
     if (!out) return GF_EINVAL;
-    out->h = out->h_stop = out->h_min = out->b = out->ell = GF__NAN;
-    out->u_b = out->u_surface = out->ubar = out->flow_rate = out->mass_flux = GF__NAN;
+    gf__si_fill_nan(out);
     v = gf_velocity_scale(u);
     if (!f || f->status != GF_OK || !gf__finite(v) || !(u->rho_s > GF__K(0.0) && u->rho_s <= GF__RMAX))
         return GF_EINVAL;
@@ -3323,8 +3332,7 @@ GFDEF int gf_flow_to_si(const gf_flow *f, const gf_units *u, gf_flow_si *out)
           gf__finite(out->ell) && gf__finite(out->u_surface) && gf__finite(out->ubar) &&
           gf__finite(out->flow_rate) && gf__finite(out->mass_flux))) {
         /* units so large that a result overflows: out of range, not GF_OK + inf */
-        out->h = out->h_stop = out->h_min = out->b = out->ell = GF__NAN;
-        out->u_b = out->u_surface = out->ubar = out->flow_rate = out->mass_flux = GF__NAN;
+        gf__si_fill_nan(out);
         return GF_EINVAL;
     }
     return GF_OK;
