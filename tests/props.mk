@@ -26,3 +26,5 @@ tsan: $(B)/tsan/test_threads
 # memcheck runs about 40x slower: a quarter of the random cases there (every
 # code path is still driven; GF_PROP_SCALE from the environment wins)
 valgrind: export GF_PROP_SCALE ?= 0.25
+# valgrind serialises threads: test_threads cannot require that they overlap
+valgrind: export GF_THREADS_SERIALISED = 1

@@ -517,7 +517,13 @@ int main(void)
     printf("  serial %.3f s; %d threads x %d rounds %.3f s; overlapped in %d of %d rounds\n", t_serial, NTHREADS,
            NROUNDS, t_par, overlapped, NROUNDS);
     printf("  %ld values compared bit for bit with the serial run, %ld differ\n", compared, mism);
-    GF_CHECK(overlapped >= 1, "the threads never ran at the same time (%d of %d rounds)", overlapped, NROUNDS);
+    /* valgrind runs one thread at a time, so there the overlap cannot be
+       required (the Makefile's valgrind target sets GF_THREADS_SERIALISED);
+       natively and under TSan it is */
+    if (getenv("GF_THREADS_SERIALISED"))
+        printf("  (GF_THREADS_SERIALISED: the tool runs threads one at a time; overlap not required)\n");
+    else
+        GF_CHECK(overlapped >= 1, "the threads never ran at the same time (%d of %d rounds)", overlapped, NROUNDS);
     GF_CHECK(mism == 0 && compared > 0, "%ld of %ld values computed in threads differ from the serial run", mism,
              compared);
     for (i = 0; i < NTHREADS; i++) free(w[i].r);
